@@ -1,0 +1,22 @@
+//! Quaternion Playground's core: the formulas of the quaternion lecture (complex numbers,
+//! quaternion algebra, rotation, Euler angles, interpolation) on glam's f64 types, exported to
+//! JavaScript by [`bindings`] and drawn on a canvas by [`renderer`].
+//!
+//! Conventions, everywhere: components in the lecture's order (w, x, y, z); angles in radians;
+//! column vectors (`v' = M v`); right-handed; `pq` applies `q` first when rotating.
+//!
+//! The math modules ([`complex`], [`quaternion`], [`rotation`], [`matrix`], [`euler`],
+//! [`interpolation`], [`scene`]) have no web types and are tested natively and in the browser.
+
+pub mod bindings;
+pub mod complex;
+pub mod error;
+pub mod euler;
+pub mod interpolation;
+pub mod matrix;
+pub mod quaternion;
+pub mod renderer;
+pub mod rotation;
+pub mod scene;
+
+pub use error::{MathError, MathResult};
