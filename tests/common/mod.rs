@@ -1,0 +1,116 @@
+//! Shared helpers of the algebra suite: a seeded generator (so native and browser runs see the
+//! same cases), random inputs, and comparisons that print the actual difference on failure.
+#![allow(dead_code)]
+
+use glam::{DMat4, DQuat, DVec3};
+use quaternion_playground::quaternion::{components, quaternion};
+
+/// How many pseudo-random cases each identity sweep checks.
+pub const SWEEP: usize = 500;
+
+/// SplitMix64: small, seeded, and the same on every target.
+pub struct Rng(u64);
+
+impl Rng {
+    pub fn new(seed: u64) -> Rng {
+        Rng(seed)
+    }
+
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [lo, hi).
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        let unit = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        lo + (hi - lo) * unit
+    }
+
+    /// Components uniform in [-3, 3): a general, usually non-unit quaternion.
+    pub fn quaternion(&mut self) -> DQuat {
+        quaternion(self.range(-3.0, 3.0), self.range(-3.0, 3.0), self.range(-3.0, 3.0), self.range(-3.0, 3.0))
+    }
+
+    /// A unit quaternion (a random general one, normalized; never near zero).
+    pub fn unit_quaternion(&mut self) -> DQuat {
+        loop {
+            let q = self.quaternion();
+            if q.length() > 0.1 {
+                return q.normalize();
+            }
+        }
+    }
+
+    pub fn vector(&mut self) -> DVec3 {
+        DVec3::new(self.range(-5.0, 5.0), self.range(-5.0, 5.0), self.range(-5.0, 5.0))
+    }
+
+    /// A unit vector.
+    pub fn direction(&mut self) -> DVec3 {
+        loop {
+            let v = self.vector();
+            if v.length() > 0.1 {
+                return v.normalize();
+            }
+        }
+    }
+}
+
+/// The largest component-wise difference.
+pub fn max_diff(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len(), "comparing arrays of different lengths");
+    a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+}
+
+/// Asserts `|actual - expected| <= tol`, printing both and the difference.
+#[track_caller]
+pub fn assert_close(what: &str, actual: f64, expected: f64, tol: f64) {
+    let diff = (actual - expected).abs();
+    assert!(
+        diff <= tol,
+        "{what}: actual {actual:e}, expected {expected:e}, difference {diff:e} > tolerance {tol:e}"
+    );
+}
+
+/// Asserts two arrays agree component-wise within `tol`, printing both and the difference.
+#[track_caller]
+pub fn assert_all_close(what: &str, actual: &[f64], expected: &[f64], tol: f64) {
+    let diff = max_diff(actual, expected);
+    assert!(
+        diff <= tol,
+        "{what}: actual {actual:?}, expected {expected:?}, largest difference {diff:e} > tolerance {tol:e}"
+    );
+}
+
+/// Quaternions equal component-wise, in (w, x, y, z) order.
+#[track_caller]
+pub fn assert_quat(what: &str, actual: DQuat, expected: DQuat, tol: f64) {
+    assert_all_close(what, &components(actual), &components(expected), tol);
+}
+
+/// Unit quaternions that are the same rotation: equal up to sign.
+#[track_caller]
+pub fn assert_same_rotation(what: &str, actual: DQuat, expected: DQuat, tol: f64) {
+    let a = components(actual);
+    let e = components(expected);
+    let minus: Vec<f64> = e.iter().map(|v| -v).collect();
+    let diff = max_diff(&a, &e).min(max_diff(&a, &minus));
+    assert!(
+        diff <= tol,
+        "{what}: {actual:?} and {expected:?} are not the same rotation: difference up to sign {diff:e} > {tol:e}"
+    );
+}
+
+#[track_caller]
+pub fn assert_vec3(what: &str, actual: DVec3, expected: DVec3, tol: f64) {
+    assert_all_close(what, &actual.to_array(), &expected.to_array(), tol);
+}
+
+#[track_caller]
+pub fn assert_mat4(what: &str, actual: DMat4, expected: DMat4, tol: f64) {
+    assert_all_close(what, &actual.to_cols_array(), &expected.to_cols_array(), tol);
+}
