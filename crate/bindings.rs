@@ -61,11 +61,41 @@ fn path(shortest: Option<bool>) -> Path {
     }
 }
 
+/// `" + 2i"` or `" - 2i"`; a negative zero prints as `+ 0`.
 fn signed(value: f64, unit: &str) -> String {
-    if value < 0.0 || (value == 0.0 && value.is_sign_negative()) {
+    if value < 0.0 {
         format!(" - {}{unit}", -value)
     } else {
-        format!(" + {value}{unit}")
+        format!(" + {}{unit}", value + 0.0)
+    }
+}
+
+const OVERFLOW: &str = "the result is not a finite number: a component overflowed to Infinity (the inputs are too large)";
+
+fn finite_quaternion(q: DQuat) -> Result<Quaternion, JsError> {
+    if quat::components(q).iter().all(|c| c.is_finite()) {
+        Ok(Quaternion(q))
+    } else {
+        Err(JsError::new(OVERFLOW))
+    }
+}
+
+fn finite_complex(z: complex::Complex) -> Result<Complex, JsError> {
+    if z.re.is_finite() && z.im.is_finite() {
+        Ok(Complex(z))
+    } else {
+        Err(JsError::new(OVERFLOW))
+    }
+}
+
+/// A matrix index given from JS: an integer from 0 to 3.
+fn index(what: &str, value: f64) -> Result<usize, JsError> {
+    if value.fract() == 0.0 && (0.0..=3.0).contains(&value) {
+        Ok(value as usize)
+    } else {
+        Err(JsError::new(&format!(
+            "the {what} index must be 0, 1, 2 or 3, not {value}"
+        )))
     }
 }
 
@@ -91,7 +121,7 @@ impl Complex {
     #[wasm_bindgen(js_name = fromPolar)]
     pub fn from_polar(r: f64, theta: f64) -> Result<Complex, JsError> {
         finite_all("the polar", &["radius r", "angle theta"], &[r, theta])?;
-        Ok(Complex(complex::Complex::from_polar(r, theta)))
+        finite_complex(complex::Complex::from_polar(r, theta))
     }
 
     /// The real part `a` of `a + bi`.
@@ -107,23 +137,23 @@ impl Complex {
     }
 
     /// `(a + bi) + (c + di) = (a + c) + (b + d)i`.
-    pub fn add(&self, other: &Complex) -> Complex {
-        Complex(self.0.add(other.0))
+    pub fn add(&self, other: &Complex) -> Result<Complex, JsError> {
+        finite_complex(self.0.add(other.0))
     }
 
     /// `(a + bi) - (c + di) = (a - c) + (b - d)i`.
-    pub fn sub(&self, other: &Complex) -> Complex {
-        Complex(self.0.sub(other.0))
+    pub fn sub(&self, other: &Complex) -> Result<Complex, JsError> {
+        finite_complex(self.0.sub(other.0))
     }
 
     /// `(a + bi)(c + di) = (ac - bd) + (ad + bc)i`: magnitudes multiply, angles add.
-    pub fn mul(&self, other: &Complex) -> Complex {
-        Complex(self.0.mul(other.0))
+    pub fn mul(&self, other: &Complex) -> Result<Complex, JsError> {
+        finite_complex(self.0.mul(other.0))
     }
 
     /// `(a + bi)/(c + di)`; throws when dividing by 0.
     pub fn div(&self, other: &Complex) -> Result<Complex, JsError> {
-        self.0.div(other.0).map(Complex).map_err(js)
+        finite_complex(self.0.div(other.0).map_err(js)?)
     }
 
     /// The conjugate `a - bi`.
@@ -144,7 +174,7 @@ impl Complex {
     /// `"a + bi"`, e.g. `"-5 + 10i"`.
     #[wasm_bindgen(js_name = toString)]
     pub fn to_string_js(&self) -> String {
-        format!("{}{}", self.0.re, signed(self.0.im, "i"))
+        format!("{}{}", self.0.re + 0.0, signed(self.0.im, "i"))
     }
 }
 
@@ -248,24 +278,24 @@ impl Quaternion {
     }
 
     /// `p + q`, component-wise.
-    pub fn add(&self, q: &Quaternion) -> Quaternion {
-        Quaternion(quat::add(self.0, q.0))
+    pub fn add(&self, q: &Quaternion) -> Result<Quaternion, JsError> {
+        finite_quaternion(quat::add(self.0, q.0))
     }
 
     /// `p - q`, component-wise.
-    pub fn sub(&self, q: &Quaternion) -> Quaternion {
-        Quaternion(quat::sub(self.0, q.0))
+    pub fn sub(&self, q: &Quaternion) -> Result<Quaternion, JsError> {
+        finite_quaternion(quat::sub(self.0, q.0))
     }
 
     /// The Hamilton product: `p.mul(q)` is `pq` (formula 5.10); as rotations, `q` is applied first.
-    pub fn mul(&self, q: &Quaternion) -> Quaternion {
-        Quaternion(quat::hamilton_product(self.0, q.0))
+    pub fn mul(&self, q: &Quaternion) -> Result<Quaternion, JsError> {
+        finite_quaternion(quat::hamilton_product(self.0, q.0))
     }
 
     /// `s q`, every component times the real number `s`.
     pub fn scale(&self, s: f64) -> Result<Quaternion, JsError> {
         finite("the scale factor", s).map_err(js)?;
-        Ok(Quaternion(quat::scale(self.0, s)))
+        finite_quaternion(quat::scale(self.0, s))
     }
 
     /// `-q`: for a unit quaternion, the same rotation.
@@ -289,9 +319,9 @@ impl Quaternion {
         quat::norm_squared(self.0)
     }
 
-    /// The inverse `q^-1 = q*/|q|^2` (any nonzero q, not only unit ones). Throws for zero.
+    /// The inverse `q^-1 = q* / |q|^2` (any nonzero q, not only unit ones). Throws for zero.
     pub fn inverse(&self) -> Result<Quaternion, JsError> {
-        quat::inverse(self.0).map(Quaternion).map_err(js)
+        finite_quaternion(quat::inverse(self.0).map_err(js)?)
     }
 
     /// `q/|q|`. Throws for zero.
@@ -346,9 +376,7 @@ impl Quaternion {
 
     /// `exp(q) = e^w (cos|v|, (v/|v|) sin|v|)`.
     pub fn exp(&self) -> Result<Quaternion, JsError> {
-        let q = quat::exp(self.0);
-        quat::check_finite("exp(q) (too large)", q).map_err(js)?;
-        Ok(Quaternion(q))
+        finite_quaternion(quat::exp(self.0))
     }
 
     /// `log(q) = (ln|q|, (v/|v|) acos(w/|q|))`, any nonzero q; a negative real uses the x axis.
@@ -358,9 +386,7 @@ impl Quaternion {
 
     /// `q^t = exp(t log q)`, any nonzero q and finite t.
     pub fn pow(&self, t: f64) -> Result<Quaternion, JsError> {
-        let q = quat::pow(self.0, t).map_err(js)?;
-        quat::check_finite("q^t (too large)", q).map_err(js)?;
-        Ok(Quaternion(q))
+        finite_quaternion(quat::pow(self.0, t).map_err(js)?)
     }
 
     /// Component-wise equality within `eps` (default 1e-9): `q` and `-q` are not equal here.
@@ -451,8 +477,8 @@ impl Matrix4 {
     }
 
     /// The entry in row `row`, column `col` (0 to 3). Throws outside that range.
-    pub fn get(&self, row: usize, col: usize) -> Result<f64, JsError> {
-        matrix::entry(self.0, row, col).map_err(js)
+    pub fn get(&self, row: f64, col: f64) -> Result<f64, JsError> {
+        matrix::entry(self.0, index("row", row)?, index("column", col)?).map_err(js)
     }
 
     /// The transpose: for a row-vector library (`v' = v M`), use the transpose of `R_q`.
@@ -461,8 +487,13 @@ impl Matrix4 {
     }
 
     /// The matrix product: `a.mul(b)` is `AB` (applies `B` first to a column vector).
-    pub fn mul(&self, other: &Matrix4) -> Matrix4 {
-        Matrix4(self.0 * other.0)
+    pub fn mul(&self, other: &Matrix4) -> Result<Matrix4, JsError> {
+        let m = self.0 * other.0;
+        if m.is_finite() {
+            Ok(Matrix4(m))
+        } else {
+            Err(JsError::new(OVERFLOW))
+        }
     }
 
     /// `M (x, y, z, 1)`, returned as `[x', y', z']` (no division by the fourth component).

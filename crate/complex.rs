@@ -98,6 +98,7 @@ impl Complex {
     ///
     /// At `z = 0` the angle is undefined; this returns 0. Example: `arg(i) = pi/2`.
     pub fn arg(self) -> f64 {
-        self.im.atan2(self.re)
+        // `+ 0.0` turns -0 into +0, so that -1 - 0i has the angle pi, not -pi.
+        (self.im + 0.0).atan2(self.re)
     }
 }

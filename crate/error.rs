@@ -11,7 +11,7 @@ use std::fmt;
 pub enum MathError {
     /// A component, angle or parameter is NaN or infinite. `what` names it.
     NotFinite { what: String },
-    /// `q^-1 = q*/|q|^2` and `q/|q|` need `|q| > 0`. `operation` names what was attempted.
+    /// `q^-1 = q* / |q|^2` and `q / |q|` need `|q| > 0`. `operation` names what was attempted.
     ZeroQuaternion { operation: &'static str },
     /// `z1 / z2` needs `c^2 + d^2 > 0`.
     ZeroComplexDivisor,
@@ -42,7 +42,7 @@ impl fmt::Display for MathError {
             ),
             MathError::ZeroQuaternion { operation } => write!(
                 f,
-                "cannot {operation} the zero quaternion: its norm |q| is 0, and q^-1 = q*/|q|^2 divides by it"
+                "cannot {operation} the zero quaternion (0, 0, 0, 0): its norm |q| is 0, and this needs |q| > 0"
             ),
             MathError::ZeroComplexDivisor => write!(
                 f,

@@ -8,7 +8,7 @@ use glam::DQuat;
 
 use crate::error::{finite, MathError, MathResult};
 use crate::quaternion::{
-    add, check_finite, dot, hamilton_product, inverse, neg, normalize, pow, scale, sub,
+    add, check_finite, conjugate, dot, hamilton_product, neg, normalize, pow, scale, sub,
 };
 
 /// Which of the two arcs between two orientations to follow.
@@ -146,6 +146,8 @@ pub fn slerp_power(q0: DQuat, q1: DQuat, t: f64, path: Path) -> MathResult<DQuat
         operation: "slerp to",
     })?;
     let qf = path.choose_end(qi, qf);
-    let step = hamilton_product(inverse(qi)?, qf);
+    // For a unit quaternion q^-1 = q* (the lecture's last line on the inverse). The conjugate is
+    // also exact: q* (-q) has a vector part of exactly 0, so the antipodal case is recognised.
+    let step = hamilton_product(conjugate(qi), qf);
     Ok(hamilton_product(qi, pow(step, t)?))
 }

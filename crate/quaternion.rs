@@ -143,61 +143,91 @@ pub fn norm_squared(q: DQuat) -> f64 {
     dot(q, q)
 }
 
-/// The norm (magnitude) `|q| = sqrt(q0^2 + q1^2 + q2^2 + q3^2)`.
-///
-/// Computed with the largest component factored out, so components near 1e200 or 1e-200 do not
-/// overflow or underflow on the way. `|pq| = |p||q|`.
-pub fn norm(q: DQuat) -> f64 {
-    let largest = components(q).iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+/// The largest absolute component; the scale factor that keeps norms from overflowing.
+fn largest_component(values: &[f64]) -> f64 {
+    values.iter().fold(0.0_f64, |m, c| m.max(c.abs()))
+}
+
+/// `q / d`, component by component (a division, not a multiplication by `1/d`, which would
+/// overflow for a subnormal `d`).
+fn divide(q: DQuat, d: f64) -> DQuat {
+    quaternion(q.w / d, q.x / d, q.y / d, q.z / d)
+}
+
+/// The length `sqrt(x^2 + y^2 + z^2)` of a vector, with its largest component factored out so
+/// that lengths near 1e300 or 1e-300 neither overflow nor underflow.
+pub fn vector_length(v: DVec3) -> f64 {
+    let largest = largest_component(&v.to_array());
     if largest == 0.0 || !largest.is_finite() {
         return largest;
     }
-    largest * norm_squared(scale(q, 1.0 / largest)).sqrt()
+    largest * (v / largest).length()
+}
+
+/// The norm (magnitude) `|q| = sqrt(q0^2 + q1^2 + q2^2 + q3^2)`.
+///
+/// Computed with the largest component factored out, so components near 1e300 or 1e-300 do not
+/// overflow or underflow on the way. `|pq| = |p||q|`.
+pub fn norm(q: DQuat) -> f64 {
+    let largest = largest_component(&components(q));
+    if largest == 0.0 || !largest.is_finite() {
+        return largest;
+    }
+    largest * norm_squared(divide(q, largest)).sqrt()
 }
 
 /// The inverse `q^-1 = q* / |q|^2`, for every nonzero quaternion (not only unit ones), so that
 /// `q q^-1 = q^-1 q = 1`. For `|q| = 1` it equals the conjugate `q*`.
 ///
+/// Computed as `(q*/m) / |q/m|^2 / m` with `m` the largest component, which is the same value
+/// but cannot overflow or underflow on the way.
 /// Singular input: `q = 0` gives [`MathError::ZeroQuaternion`].
 /// Example: `(1, 2, 3, 4)^-1 = (1, -2, -3, -4) / 30`.
 /// (glam's `DQuat::inverse` returns only the conjugate: `(1, 2, 3, 4)` times it gives 30, not 1.)
 pub fn inverse(q: DQuat) -> MathResult<DQuat> {
-    let n = norm(q);
-    if n == 0.0 {
+    let largest = largest_component(&components(q));
+    if largest == 0.0 {
         return Err(MathError::ZeroQuaternion {
             operation: "invert",
         });
     }
-    // (q*/|q|)/|q| rather than q*/|q|^2: |q|^2 would overflow or underflow first.
-    Ok(scale(scale(conjugate(q), 1.0 / n), 1.0 / n))
+    let scaled = divide(q, largest);
+    Ok(divide(
+        divide(conjugate(scaled), norm_squared(scaled)),
+        largest,
+    ))
 }
 
 /// The unit quaternion `q / |q|` (same direction on the 4D sphere, norm 1).
 ///
+/// Computed as `(q/m) / |q/m|` with `m` the largest component, so it works for every nonzero
+/// finite `q`, however large or small.
 /// Singular input: `q = 0` gives [`MathError::ZeroQuaternion`].
 pub fn normalize(q: DQuat) -> MathResult<DQuat> {
-    let n = norm(q);
-    if n == 0.0 {
+    let largest = largest_component(&components(q));
+    if largest == 0.0 {
         return Err(MathError::ZeroQuaternion {
             operation: "normalize",
         });
     }
-    Ok(scale(q, 1.0 / n))
+    let scaled = divide(q, largest);
+    Ok(divide(scaled, norm_squared(scaled).sqrt()))
 }
 
 /// Rotates the vector `v` by `q`: `v' = q v q^-1`, with `v` embedded as the pure quaternion
 /// `(0, v)` and the real part of the result dropped (it is 0 up to rounding).
 ///
-/// Because the general inverse `q*/|q|^2` is used, a non-unit `q` rotates exactly as `q/|q|`
-/// does (its length cancels). Right-handed: `q` for angle theta about axis `a` turns `v`
-/// counter-clockwise by theta when `a` points at the viewer.
+/// With the general inverse `q^-1 = q*/|q|^2` the length of `q` cancels, so a non-unit `q`
+/// rotates exactly as `q/|q|` does; this computes `q' v q'*` with `q' = q/|q|`, the same value,
+/// so that very large or small `q` do not overflow. Right-handed: `q` for angle theta about
+/// axis `a` turns `v` counter-clockwise by theta when `a` points at the viewer.
 /// Singular input: `q = 0` gives [`MathError::ZeroQuaternion`].
 /// Example: the quaternion for 90 degrees about z takes `(1, 0, 0)` to `(0, 1, 0)`.
 pub fn rotate_vector(q: DQuat, v: DVec3) -> MathResult<DVec3> {
-    let q_inv = inverse(q).map_err(|_| MathError::ZeroQuaternion {
+    let unit = normalize(q).map_err(|_| MathError::ZeroQuaternion {
         operation: "rotate a vector by",
     })?;
-    let rotated = hamilton_product(hamilton_product(q, from_vector(v)), q_inv);
+    let rotated = hamilton_product(hamilton_product(unit, from_vector(v)), conjugate(unit));
     Ok(vector_part(rotated))
 }
 
@@ -219,7 +249,7 @@ fn sinc(x: f64) -> f64 {
 /// theta about `n`. Example: `exp((0, pi/2, 0, 0)) = (0, 1, 0, 0) = i`.
 pub fn exp(q: DQuat) -> DQuat {
     let v = vector_part(q);
-    let angle = v.length();
+    let angle = vector_length(v);
     let ew = q.w.exp();
     let s = ew * sinc(angle);
     quaternion(ew * angle.cos(), s * v.x, s * v.y, s * v.z)
@@ -241,7 +271,7 @@ pub fn log(q: DQuat) -> MathResult<DQuat> {
         });
     }
     let v = vector_part(q);
-    let v_len = v.length();
+    let v_len = vector_length(v);
     if v_len == 0.0 {
         if q.w > 0.0 {
             return Ok(quaternion(n.ln(), 0.0, 0.0, 0.0));

@@ -16,16 +16,27 @@ use crate::quaternion::{components, normalize, quaternion, vector_part, IDENTITY
 /// and of `det R - 1` may be off by at most this much.
 pub const ROTATION_TOLERANCE: f64 = 1e-6;
 
-fn unit_axis(axis: DVec3, angle: f64) -> MathResult<DVec3> {
+/// The unit vector along `axis`: `axis / |axis|`, computed with the largest component factored
+/// out so that axes as long as 1e300 or as short as 1e-300 work.
+///
+/// Singular input: the zero axis gives [`MathError::ZeroAxis`]; NaN or infinity gives
+/// [`MathError::NotFinite`].
+pub fn axis_direction(axis: DVec3) -> MathResult<DVec3> {
     finite("axis x", axis.x)?;
     finite("axis y", axis.y)?;
     finite("axis z", axis.z)?;
-    finite("the angle", angle)?;
-    let length = axis.length();
-    if length == 0.0 {
+    let largest = axis.abs().max_element();
+    if largest == 0.0 {
         return Err(MathError::ZeroAxis);
     }
-    Ok(axis / length)
+    let scaled = axis / largest;
+    Ok(scaled / scaled.length())
+}
+
+fn unit_axis(axis: DVec3, angle: f64) -> MathResult<DVec3> {
+    let direction = axis_direction(axis)?;
+    finite("the angle", angle)?;
+    Ok(direction)
 }
 
 /// The axis-angle quaternion (the lecture's `Quaternion::RotationAxis`):

@@ -9,7 +9,7 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{finite, MathError, MathResult};
 use crate::quaternion::{hamilton_product, rotate_vector};
-use crate::rotation::{elementary, rotation_axis};
+use crate::rotation::{axis_direction, elementary, rotation_axis};
 
 /// An RGB colour.
 pub type Rgb = [u8; 3];
@@ -136,8 +136,7 @@ impl Default for Spinner {
 impl Spinner {
     /// Sets the rotation axis (any nonzero length; normalized). On error the old axis stays.
     pub fn set_axis(&mut self, axis: DVec3) -> MathResult<()> {
-        rotation_axis(axis, 0.0)?;
-        self.axis = axis.normalize();
+        self.axis = axis_direction(axis)?;
         Ok(())
     }
 

@@ -50,7 +50,8 @@ fn vec3(v: &Value) -> DVec3 {
 }
 
 fn num(v: &Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("expected a number, got {v}"))
+    v.as_f64()
+        .unwrap_or_else(|| panic!("expected a number, got {v}"))
 }
 
 fn order(v: &Value) -> Result<EulerOrder, MathError> {
@@ -89,7 +90,11 @@ fn run(op: &str, a: &[Value]) -> Result<Answer, MathError> {
         "quat_inverse" => qv(q::inverse(quat(&a[0]))?),
         "quat_normalize" => qv(q::normalize(quat(&a[0]))?),
         "quat_dot" => Numbers(vec![q::dot(quat(&a[0]), quat(&a[1]))]),
-        "quat_rotate" => Numbers(q::rotate_vector(quat(&a[0]), vec3(&a[1]))?.to_array().to_vec()),
+        "quat_rotate" => Numbers(
+            q::rotate_vector(quat(&a[0]), vec3(&a[1]))?
+                .to_array()
+                .to_vec(),
+        ),
         "quat_left_matrix" => mv(q::product_matrix(quat(&a[0]))),
         "quat_exp" => qv(q::exp(quat(&a[0]))),
         "quat_log" => qv(q::log(quat(&a[0]))?),
@@ -101,8 +106,15 @@ fn run(op: &str, a: &[Value]) -> Result<Answer, MathError> {
         "quat_to_euler" => Numbers(euler::to_euler(quat(&a[0]), order(&a[1])?)?.angles.to_vec()),
         "quat_is_gimbal_lock" => Yes(euler::is_gimbal_lock(quat(&a[0]), order(&a[1])?)?),
         "rotation_axis" => qv(rotation::rotation_axis(vec3(&a[0]), num(&a[1]))?),
-        "from_euler" => qv(euler::from_euler(order(&a[0])?, num(&a[1]), num(&a[2]), num(&a[3]))?),
-        "from_matrix" => qv(rotation::matrix_to_quaternion(matrix::from_row_major(&numbers(&a[0]))?)?),
+        "from_euler" => qv(euler::from_euler(
+            order(&a[0])?,
+            num(&a[1]),
+            num(&a[2]),
+            num(&a[3]),
+        )?),
+        "from_matrix" => qv(rotation::matrix_to_quaternion(matrix::from_row_major(
+            &numbers(&a[0]),
+        )?)?),
         "matrix_rotation_axis" => mv(rotation::rotation_axis_matrix(vec3(&a[0]), num(&a[1]))?),
         "matrix_rotation_quaternion" => mv(rotation::rotation_quaternion(quat(&a[0]))?),
         "matrix_transform_point" => {
@@ -112,8 +124,18 @@ fn run(op: &str, a: &[Value]) -> Result<Answer, MathError> {
         }
         "lerp" => qv(interpolation::lerp(quat(&a[0]), quat(&a[1]), num(&a[2]))?),
         "nlerp" => qv(interpolation::nlerp(quat(&a[0]), quat(&a[1]), num(&a[2]))?),
-        "slerp" => qv(interpolation::slerp(quat(&a[0]), quat(&a[1]), num(&a[2]), path(&a[3]))?),
-        "slerp_power" => qv(interpolation::slerp_power(quat(&a[0]), quat(&a[1]), num(&a[2]), path(&a[3]))?),
+        "slerp" => qv(interpolation::slerp(
+            quat(&a[0]),
+            quat(&a[1]),
+            num(&a[2]),
+            path(&a[3]),
+        )?),
+        "slerp_power" => qv(interpolation::slerp_power(
+            quat(&a[0]),
+            quat(&a[1]),
+            num(&a[2]),
+            path(&a[3]),
+        )?),
         "equals" => Yes(q::equals(quat(&a[0]), quat(&a[1]), DEFAULT_EPS)),
         "same_rotation" => Yes(q::same_rotation(quat(&a[0]), quat(&a[1]), DEFAULT_EPS)?),
         other => panic!("the table names the operation {other:?}, which this runner does not know"),
@@ -138,7 +160,9 @@ fn every_worked_example_in_the_shared_table_holds() {
                     failures.push(format!("{name}: error {e:?} does not say {words:?}"));
                 }
             }
-            (Some(words), Ok(_)) => failures.push(format!("{name}: expected an error saying {words}, got a value")),
+            (Some(words), Ok(_)) => failures.push(format!(
+                "{name}: expected an error saying {words}, got a value"
+            )),
             (None, Err(e)) => failures.push(format!("{name}: unexpected error {e}")),
             (None, Ok(Answer::Yes(b))) => {
                 if case["expected"].as_bool() != Some(b) {
@@ -149,11 +173,21 @@ fn every_worked_example_in_the_shared_table_holds() {
                 let expected = numbers(&case["expected"]);
                 let tol = num(&case["tol"]);
                 if actual.len() != expected.len() || max_diff(&actual, &expected) > tol {
-                    let diff = if actual.len() == expected.len() { max_diff(&actual, &expected) } else { f64::NAN };
+                    let diff = if actual.len() == expected.len() {
+                        max_diff(&actual, &expected)
+                    } else {
+                        f64::NAN
+                    };
                     failures.push(format!("{name}: actual {actual:?}, expected {expected:?}, difference {diff:e} > {tol:e}"));
                 }
             }
         }
     }
-    assert!(failures.is_empty(), "{} of {} worked examples failed:\n{}", failures.len(), cases.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {} worked examples failed:\n{}",
+        failures.len(),
+        cases.len(),
+        failures.join("\n")
+    );
 }

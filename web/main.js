@@ -58,23 +58,21 @@ async function main() {
   if (!ctx) throw new Error('this browser cannot draw on a 2D canvas');
 
   // --- size: the canvas fills its box; its backing store has one pixel per device pixel ---
-  const size = { cssW: 1, cssH: 1, dpr: window.devicePixelRatio || 1 };
-  function applySize(cssW, cssH, pixelW, pixelH, dpr) {
-    if (!(cssW > 0 && cssH > 0)) return false; // hidden or collapsed: keep the old size
+  const size = { cssW: 1, cssH: 1, dpr: 1 };
+  /** Sets the backing store to CSS size x devicePixelRatio; false for an empty box. */
+  function applySize(cssW, cssH, dpr) {
+    if (!(cssW > 0 && cssH > 0 && dpr > 0)) return false; // hidden or collapsed: keep the old size
     Object.assign(size, { cssW, cssH, dpr });
-    const w = Math.max(1, Math.round(pixelW));
-    const h = Math.max(1, Math.round(pixelH));
+    const w = Math.max(1, Math.round(cssW * dpr));
+    const h = Math.max(1, Math.round(cssH * dpr));
     // Assigning width/height clears the canvas even when unchanged, so only when needed.
     if (ui.canvas.width !== w) ui.canvas.width = w;
     if (ui.canvas.height !== h) ui.canvas.height = h;
     return true;
   }
   {
-    const rect = ui.box.getBoundingClientRect();
-    const dpr = window.devicePixelRatio || 1;
-    const cssW = Math.max(1, rect.width);
-    const cssH = Math.max(1, rect.height);
-    applySize(cssW, cssH, cssW * dpr, cssH * dpr, dpr);
+    const rect = ui.canvas.getBoundingClientRect();
+    applySize(Math.max(1, rect.width), Math.max(1, rect.height), window.devicePixelRatio || 1);
   }
 
   const scene = new SpinScene(ctx, size.cssW, size.cssH, size.dpr);
@@ -167,17 +165,11 @@ async function main() {
     }
   }
 
-  // --- resize ---
-  const resizeObserver = new ResizeObserver((entries) => {
-    const entry = entries[entries.length - 1];
-    const content = entry.contentBoxSize?.[0];
-    const cssW = content ? content.inlineSize : entry.contentRect.width;
-    const cssH = content ? content.blockSize : entry.contentRect.height;
+  // --- resize: a ResizeObserver on the box, and a watch on devicePixelRatio (browser zoom,
+  // another monitor), which changes the backing size without changing the CSS size ---
+  function resizeTo(cssW, cssH) {
     const dpr = window.devicePixelRatio || 1;
-    const device = entry.devicePixelContentBoxSize?.[0];
-    const pixelW = device ? device.inlineSize : cssW * dpr;
-    const pixelH = device ? device.blockSize : cssH * dpr;
-    if (!applySize(cssW, cssH, pixelW, pixelH, dpr)) return;
+    if (!applySize(cssW, cssH, dpr)) return;
     try {
       scene.resize(cssW, cssH, dpr);
     } catch (err) {
@@ -185,13 +177,28 @@ async function main() {
       return;
     }
     redraw({ force: true }); // the resized canvas is blank until drawn again
-  });
-  try {
-    // Also fires when only devicePixelRatio changes (browser zoom, another monitor).
-    resizeObserver.observe(ui.box, { box: 'device-pixel-content-box' });
-  } catch {
-    resizeObserver.observe(ui.box);
   }
+  const resizeObserver = new ResizeObserver((entries) => {
+    const entry = entries[entries.length - 1];
+    const content = entry.contentBoxSize?.[0];
+    resizeTo(
+      content ? content.inlineSize : entry.contentRect.width,
+      content ? content.blockSize : entry.contentRect.height,
+    );
+  });
+  resizeObserver.observe(ui.box);
+  (function watchPixelRatio() {
+    const query = window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`);
+    query.addEventListener(
+      'change',
+      () => {
+        const rect = ui.canvas.getBoundingClientRect();
+        resizeTo(rect.width, rect.height);
+        watchPixelRatio();
+      },
+      { once: true },
+    );
+  })();
 
   // --- axis ---
   function applyAxis({ reportErrors }) {

@@ -32,7 +32,12 @@ impl Rng {
 
     /// Components uniform in [-3, 3): a general, usually non-unit quaternion.
     pub fn quaternion(&mut self) -> DQuat {
-        quaternion(self.range(-3.0, 3.0), self.range(-3.0, 3.0), self.range(-3.0, 3.0), self.range(-3.0, 3.0))
+        quaternion(
+            self.range(-3.0, 3.0),
+            self.range(-3.0, 3.0),
+            self.range(-3.0, 3.0),
+            self.range(-3.0, 3.0),
+        )
     }
 
     /// A unit quaternion (a random general one, normalized; never near zero).
@@ -46,7 +51,11 @@ impl Rng {
     }
 
     pub fn vector(&mut self) -> DVec3 {
-        DVec3::new(self.range(-5.0, 5.0), self.range(-5.0, 5.0), self.range(-5.0, 5.0))
+        DVec3::new(
+            self.range(-5.0, 5.0),
+            self.range(-5.0, 5.0),
+            self.range(-5.0, 5.0),
+        )
     }
 
     /// A unit vector.
@@ -63,7 +72,9 @@ impl Rng {
 /// The largest component-wise difference.
 pub fn max_diff(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len(), "comparing arrays of different lengths");
-    a.iter().zip(b).fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
+    a.iter()
+        .zip(b)
+        .fold(0.0_f64, |m, (x, y)| m.max((x - y).abs()))
 }
 
 /// Asserts `|actual - expected| <= tol`, printing both and the difference.
@@ -112,5 +123,10 @@ pub fn assert_vec3(what: &str, actual: DVec3, expected: DVec3, tol: f64) {
 
 #[track_caller]
 pub fn assert_mat4(what: &str, actual: DMat4, expected: DMat4, tol: f64) {
-    assert_all_close(what, &actual.to_cols_array(), &expected.to_cols_array(), tol);
+    assert_all_close(
+        what,
+        &actual.to_cols_array(),
+        &expected.to_cols_array(),
+        tol,
+    );
 }

@@ -20,6 +20,7 @@ import { buildDist, checkPackage, launchBrowser, startDevServer, startPreview } 
 const VIEWPORT = { width: 1280, height: 720 };
 const SCREENSHOT_1X = '/tmp/qp-page.png';
 const SCREENSHOT_2X = '/tmp/qp-page-2x.png';
+const SCREENSHOT_LIGHT = '/tmp/qp-page-light.png';
 
 /** The colours the Rust renderer uses (crate/scene.rs), and how close a pixel must be. */
 const COLORS = {
@@ -91,14 +92,27 @@ async function assertNoProblems(page, problems, when) {
   assert.deepEqual(all, [], `${when}: expected no console errors/warnings, page errors or CSP violations, got:\n  ${all.join('\n  ')}`);
 }
 
-/** Everything the tests want to know about the canvas, computed in the page. */
+/**
+ * Everything the tests want to know about the canvas, computed in the page. The pixels are kept
+ * in the page (window.__qpSnapshots) for `changedFraction`, and read from a copy of the canvas so
+ * the page's own context is never read back (Chromium warns about repeated getImageData).
+ */
+let snapshotCounter = 0;
 async function canvasInfo(page) {
+  const key = `s${++snapshotCounter}`;
   return page.evaluate(
-    ({ colors, tolerance, background }) => {
+    ({ colors, tolerance, background, key }) => {
       const canvas = document.getElementById('scene');
       const rect = canvas.getBoundingClientRect();
       const { width, height } = canvas;
-      const data = canvas.getContext('2d').getImageData(0, 0, width, height).data;
+      const copy = document.createElement('canvas');
+      copy.width = width;
+      copy.height = height;
+      const copyCtx = copy.getContext('2d', { willReadFrequently: true });
+      copyCtx.drawImage(canvas, 0, 0);
+      const data = copyCtx.getImageData(0, 0, width, height).data;
+      window.__qpSnapshots ??= new Map();
+      window.__qpSnapshots.set(key, data);
       const counts = Object.fromEntries(Object.keys(colors).map((k) => [k, 0]));
       const entries = Object.entries(colors);
       const t2 = tolerance * tolerance;
@@ -109,12 +123,10 @@ async function canvasInfo(page) {
       let minY = height;
       let maxX = -1;
       let maxY = -1;
-      let hash = 2166136261;
       for (let i = 0, p = 0; i < data.length; i += 4, p++) {
         const r = data[i];
         const g = data[i + 1];
         const b = data[i + 2];
-        hash = Math.imul(hash ^ (r | (g << 8) | (b << 16)), 16777619) >>> 0;
         for (const [name, [cr, cg, cb]] of entries) {
           const d = (r - cr) ** 2 + (g - cg) ** 2 + (b - cb) ** 2;
           if (d <= t2) counts[name]++;
@@ -142,27 +154,31 @@ async function canvasInfo(page) {
         drawn,
         centroid: drawn ? [sumX / drawn / width, sumY / drawn / height] : null,
         bbox: drawn ? [minX, minY, maxX, maxY] : null,
-        hash,
-        pixels: Array.from(data), // for diffs between two moments
+        key,
       };
     },
-    { colors: COLORS, tolerance: COLOR_TOLERANCE, background: BACKGROUND },
+    { colors: COLORS, tolerance: COLOR_TOLERANCE, background: BACKGROUND, key },
   );
 }
 
-/** Fraction of pixels that differ between two `canvasInfo` results of the same size. */
-function changedFraction(a, b) {
-  assert.equal(a.pixels.length, b.pixels.length, `canvas size changed between samples: ${a.width}x${a.height} -> ${b.width}x${b.height}`);
-  let changed = 0;
-  for (let i = 0; i < a.pixels.length; i += 4) {
-    if (
-      Math.abs(a.pixels[i] - b.pixels[i]) + Math.abs(a.pixels[i + 1] - b.pixels[i + 1]) + Math.abs(a.pixels[i + 2] - b.pixels[i + 2]) >
-      6
-    ) {
-      changed++;
-    }
-  }
-  return changed / (a.pixels.length / 4);
+/** Fraction of pixels that differ between two `canvasInfo` snapshots (computed in the page). */
+async function changedFraction(page, a, b) {
+  assert.ok(
+    a.width === b.width && a.height === b.height,
+    `canvas size changed between samples: ${a.width}x${a.height} -> ${b.width}x${b.height}`,
+  );
+  return page.evaluate(
+    ([ka, kb]) => {
+      const pa = window.__qpSnapshots.get(ka);
+      const pb = window.__qpSnapshots.get(kb);
+      let changed = 0;
+      for (let i = 0; i < pa.length; i += 4) {
+        if (Math.abs(pa[i] - pb[i]) + Math.abs(pa[i + 1] - pb[i + 1]) + Math.abs(pa[i + 2] - pb[i + 2]) > 6) changed++;
+      }
+      return changed / (pa.length / 4);
+    },
+    [a.key, b.key],
+  );
 }
 
 function summary(info) {
@@ -183,9 +199,14 @@ function assertSharp(info, dpr) {
   assert.ok(info.cssWidth >= 300 && info.cssHeight >= 250, `the canvas is too small to read: ${summary(info)}`);
 }
 
-function assertAxesDrawn(info, label) {
+/**
+ * The picture is there: with `all`, every axis colour (use it at a known pose, angle 0 and the
+ * default camera, where no body axis hides behind the cube); otherwise the yellow rotation
+ * axis, which is always partly in front (a body axis can point away, behind the faces).
+ */
+function assertAxesDrawn(info, label, { all = false } = {}) {
   const min = MIN_COLOR_PIXELS * info.dpr * info.dpr;
-  for (const name of Object.keys(COLORS)) {
+  for (const name of all ? Object.keys(COLORS) : ['yellow']) {
     assert.ok(info.counts[name] >= min, `${label}: only ${info.counts[name]} ${name} pixels (need ${min}); ${summary(info)}`);
   }
   // The renderer scales by devicePixelRatio, so the picture is centred on the whole backing
@@ -193,6 +214,13 @@ function assertAxesDrawn(info, label) {
   assert.ok(info.centroid, `${label}: the canvas is blank (${summary(info)})`);
   const [cx, cy] = info.centroid;
   assert.ok(Math.abs(cx - 0.5) < 0.15 && Math.abs(cy - 0.5) < 0.15, `${label}: picture not centred, centroid (${cx}, ${cy}); ${summary(info)}`);
+}
+
+/** Pauses (if playing) and turns back to angle 0: a pose where all axes show. */
+async function pauseAtZero(page) {
+  if ((await page.locator('#play').textContent()) === 'Pause') await page.click('#play');
+  await page.click('#reset');
+  assert.equal(await page.locator('#out-angle').textContent(), '0.0000 rad (0.00°)', 'Reset should give angle 0');
 }
 
 const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
@@ -207,7 +235,7 @@ const setRange = (page, selector, value) =>
 
 describe('dev server (vite)', () => {
   test('loads without errors, draws the axes, turns, pauses, keeps the canvas sharp (1x)', async () => {
-    const { context, page, problems } = await openPage(server.url);
+    const { context, page, problems } = await openPage(server.url, { colorScheme: 'dark' });
     try {
       assert.equal(await page.title(), 'Quaternion Playground');
       assert.equal((await text(page, 'h1')).trim(), 'Quaternion Playground');
@@ -221,7 +249,7 @@ describe('dev server (vite)', () => {
 
       await sleep(300);
       const b = await canvasInfo(page);
-      const turned = changedFraction(a, b);
+      const turned = await changedFraction(page, a, b);
       assert.ok(turned > 0.002, `the picture should change while playing: ${(turned * 100).toFixed(3)}% of pixels changed in ~300 ms`);
 
       // The readout: a few times a second, q with 4 decimals, the angle in rad and degrees.
@@ -248,10 +276,20 @@ describe('dev server (vite)', () => {
       await sleep(350);
       const p2 = await canvasInfo(page);
       const angleP2 = await text(page, '#out-angle');
-      const still = changedFraction(p1, p2);
+      const still = await changedFraction(page, p1, p2);
       assert.equal(still, 0, `paused, yet ${(still * 100).toFixed(3)}% of pixels changed`);
       assert.equal(angleP1, angleP2, 'paused, yet the angle readout moved');
       assertAxesDrawn(p2, 'paused, 1x');
+
+      // Reset: angle 0, q = 1, and there all four axis colours show.
+      await page.click('#reset');
+      assert.equal(await text(page, '#out-angle'), '0.0000 rad (0.00°)');
+      assert.equal(await text(page, '#out-quaternion'), '(1.0000, 0.0000, 0.0000, 0.0000)');
+      assert.equal(await text(page, '#out-axis-angle'), 'axis (1.0000, 0.0000, 0.0000), angle 0.0000 rad (0.00°)');
+      const zero = await canvasInfo(page);
+      assertAxesDrawn(zero, 'paused at angle 0, 1x', { all: true });
+      const resetChange = await changedFraction(page, p2, zero);
+      assert.ok(resetChange > 0.002, `Reset while paused should redraw: ${(resetChange * 100).toFixed(3)}% changed`);
 
       // Orbit while paused: drag, and arrow keys on the focused canvas.
       const box = await page.locator('#scene').boundingBox();
@@ -260,21 +298,16 @@ describe('dev server (vite)', () => {
       await page.mouse.move(box.x + box.width / 2 + 60, box.y + box.height / 2 + 20, { steps: 5 });
       await page.mouse.up();
       const dragged = await canvasInfo(page);
-      const dragChange = changedFraction(p2, dragged);
+      const dragChange = await changedFraction(page, zero, dragged);
       assert.ok(dragChange > 0.002, `dragging should orbit the camera: ${(dragChange * 100).toFixed(3)}% changed`);
       await page.focus('#scene');
       await page.keyboard.press('ArrowLeft');
       await page.keyboard.press('ArrowUp');
       const keyed = await canvasInfo(page);
-      const keyChange = changedFraction(dragged, keyed);
+      const keyChange = await changedFraction(page, dragged, keyed);
       assert.ok(keyChange > 0.002, `arrow keys should orbit the camera: ${(keyChange * 100).toFixed(3)}% changed`);
       const scrollY = await page.evaluate(() => window.scrollY);
       assert.equal(scrollY, 0, 'arrow keys on the canvas must not scroll the page');
-
-      // Reset: angle 0, q = 1.
-      await page.click('#reset');
-      assert.equal(await text(page, '#out-angle'), '0.0000 rad (0.00°)');
-      assert.equal(await text(page, '#out-quaternion'), '(1.0000, 0.0000, 0.0000, 0.0000)');
 
       // Speed slider shows its value.
       await setRange(page, '#speed', '-2.5');
@@ -302,7 +335,7 @@ describe('dev server (vite)', () => {
   });
 
   test('is sharp at devicePixelRatio 2', async () => {
-    const { context, page, problems } = await openPage(server.url, { deviceScaleFactor: 2 });
+    const { context, page, problems } = await openPage(server.url, { deviceScaleFactor: 2, colorScheme: 'dark' });
     try {
       await sleep(300);
       const a = await canvasInfo(page);
@@ -310,39 +343,45 @@ describe('dev server (vite)', () => {
       assertAxesDrawn(a, 'playing, 2x');
       await sleep(300);
       const b = await canvasInfo(page);
-      const turned = changedFraction(a, b);
+      const turned = await changedFraction(page, a, b);
       assert.ok(turned > 0.002, `2x: the picture should change while playing: ${(turned * 100).toFixed(3)}% changed`);
 
       // What the screen shows is the backing store pixel for pixel (no scaling blur): compare a
       // screenshot of the paused canvas with its own pixels.
-      await page.click('#play');
-      await sleep(100);
+      await pauseAtZero(page);
       const still = await canvasInfo(page);
+      assertAxesDrawn(still, 'paused at angle 0, 2x', { all: true });
       const shot = await page.locator('#scene').screenshot({ scale: 'device' });
-      const diff = await page.evaluate(async (base64) => {
+      const diff = await page.evaluate(async ({ base64, key, width, height }) => {
         const img = new Image();
         img.src = `data:image/png;base64,${base64}`;
         await img.decode();
-        const canvas = document.getElementById('scene');
         const copy = document.createElement('canvas');
         copy.width = img.naturalWidth;
         copy.height = img.naturalHeight;
-        const cctx = copy.getContext('2d');
+        const cctx = copy.getContext('2d', { willReadFrequently: true });
         cctx.drawImage(img, 0, 0);
-        const w = Math.min(copy.width, canvas.width);
-        const h = Math.min(copy.height, canvas.height);
+        const w = Math.min(copy.width, width);
+        const h = Math.min(copy.height, height);
         const shown = cctx.getImageData(0, 0, w, h).data;
-        const own = canvas.getContext('2d').getImageData(0, 0, w, h).data;
+        const own = window.__qpSnapshots.get(key);
         let sum = 0;
-        for (let i = 0; i < shown.length; i += 4) {
-          sum += Math.abs(shown[i] - own[i]) + Math.abs(shown[i + 1] - own[i + 1]) + Math.abs(shown[i + 2] - own[i + 2]);
+        for (let y = 0; y < h; y++) {
+          for (let x = 0; x < w; x++) {
+            const i = 4 * (y * w + x);
+            const j = 4 * (y * width + x);
+            sum += Math.abs(shown[i] - own[j]) + Math.abs(shown[i + 1] - own[j + 1]) + Math.abs(shown[i + 2] - own[j + 2]);
+          }
         }
         return { shot: [img.naturalWidth, img.naturalHeight], mean: sum / (w * h * 3) };
-      }, shot.toString('base64'));
+      }, { base64: shot.toString('base64'), key: still.key, width: still.width, height: still.height });
+      // An element screenshot covers whole CSS pixels around the (fractional) box: up to 2
+      // CSS px = 4 device px more than the backing store.
       assert.ok(
-        Math.abs(diff.shot[0] - still.width) <= 1 && Math.abs(diff.shot[1] - still.height) <= 1,
-        `screenshot of the canvas is ${diff.shot}, backing store ${still.width}x${still.height}`,
+        diff.shot.every((v, i) => v >= [still.width, still.height][i] - 1 && v <= [still.width, still.height][i] + 4),
+        `screenshot of the canvas is ${diff.shot} device px, backing store ${still.width}x${still.height}: not one backing pixel per device pixel`,
       );
+      console.log(`2x: canvas ${still.width}x${still.height} backing for ${still.cssWidth}x${still.cssHeight} CSS px; screenshot ${diff.shot}, mean difference ${diff.mean.toFixed(3)}`);
       assert.ok(diff.mean < 2, `the canvas on screen differs from its backing store by ${diff.mean.toFixed(2)} per channel on average (blurry?)`);
 
       await page.click('#play');
@@ -375,14 +414,15 @@ describe('dev server (vite)', () => {
       const a = await canvasInfo(page);
       await sleep(300);
       const b = await canvasInfo(page);
-      const turned = changedFraction(a, b);
+      const turned = await changedFraction(page, a, b);
       assert.ok(turned > 0.002, `after the bad axis the cube should keep turning: ${(turned * 100).toFixed(3)}% changed`);
       assertAxesDrawn(b, 'after the bad axis');
-      // Still the last good axis (1, 1, 0): x = y, z = 0 in q.
+      // Still the last good axis: (0, 1, 0), from x = 0 typed before y = 0 (fields apply as
+      // they are typed). So q = (cos, 0, sin, 0) up to sign.
       await sleep(300);
       const q = await text(page, '#out-quaternion');
       const [, x, y, z] = q.slice(1, -1).split(', ').map(Number);
-      assert.ok(Math.abs(x - y) < 2e-4 && Math.abs(z) < 1e-4, `the old axis (1, 1, 0) should stay, but q = ${q}`);
+      assert.ok(Math.abs(x) < 1e-4 && Math.abs(z) < 1e-4 && Math.abs(y) > 1e-3, `the last good axis (0, 1, 0) should stay, but q = ${q}`);
 
       // An empty field (not a number): the message names the axis; only that field is invalid.
       await page.fill('#axis-x', '1');
@@ -413,15 +453,16 @@ describe('dev server (vite)', () => {
   });
 
   test('prefers-reduced-motion starts paused', async () => {
-    const { context, page, problems } = await openPage(server.url, { reducedMotion: 'reduce' });
+    const { context, page, problems } = await openPage(server.url, { reducedMotion: 'reduce', colorScheme: 'light' });
     try {
       assert.equal(await text(page, '#play'), 'Play');
       const a = await canvasInfo(page);
-      assertAxesDrawn(a, 'reduced motion');
+      assertAxesDrawn(a, 'reduced motion', { all: true });
       await sleep(300);
       const b = await canvasInfo(page);
-      assert.equal(changedFraction(a, b), 0, 'reduced motion: the picture should not move until Play');
+      assert.equal(await changedFraction(page, a, b), 0, 'reduced motion: the picture should not move until Play');
       assert.equal(await text(page, '#out-angle'), '0.0000 rad (0.00°)');
+      await page.screenshot({ path: SCREENSHOT_LIGHT });
       await assertNoProblems(page, problems, 'dev, reduced motion');
     } finally {
       await context.close();
@@ -460,8 +501,10 @@ describe('built page (vite build + vite preview)', () => {
       assertAxesDrawn(a, 'built page');
       await sleep(300);
       const b = await canvasInfo(page);
-      const turned = changedFraction(a, b);
+      const turned = await changedFraction(page, a, b);
       assert.ok(turned > 0.002, `built page: the picture should change: ${(turned * 100).toFixed(3)}% changed`);
+      await pauseAtZero(page);
+      assertAxesDrawn(await canvasInfo(page), 'built page at angle 0', { all: true });
       await assertNoProblems(page, problems, 'built page');
     } finally {
       await context.close();

@@ -38,6 +38,9 @@ const quat = (a) => new Quaternion(a[0], a[1], a[2], a[3]);
 const complex = (a) => new Complex(a[0], a[1]);
 const matrix = (m) => Matrix4.fromArray(m);
 
+/** Exact component-wise equality that does not tell 0 from -0 (unlike deepStrictEqual). */
+const assertExact = (actual, expected, label = 'exact') => assertClose(actual, expected, 0, label);
+
 const TAIT_BRYAN = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'];
 const PROPER_EULER = ['XYX', 'XZX', 'YXY', 'YZY', 'ZXZ', 'ZYZ'];
 const ALL_ORDERS = [...TAIT_BRYAN, ...PROPER_EULER].flatMap((o) => [o, `${o}Ex`]);
@@ -144,8 +147,8 @@ test('p.mul(q) leaves p and q usable', () => {
   const p = new Quaternion(1, 2, 3, 4);
   const q = new Quaternion(5, 6, 7, 8);
   p.mul(q);
-  assert.deepEqual(p.toArray(), [1, 2, 3, 4]);
-  assert.deepEqual([q.w, q.x, q.y, q.z], [5, 6, 7, 8]);
+  assertExact(p.toArray(), [1, 2, 3, 4]);
+  assertExact([q.w, q.x, q.y, q.z], [5, 6, 7, 8]);
 });
 
 test('slerp(p, q, 0.5) and slerpPower, lerp, nlerp leave p and q usable', () => {
@@ -155,14 +158,14 @@ test('slerp(p, q, 0.5) and slerpPower, lerp, nlerp leave p and q usable', () => 
   slerpPower(p, q, 0.5);
   lerp(p, q, 0.5);
   nlerp(p, q, 0.5);
-  assert.deepEqual(p.toArray(), [1, 0, 0, 0]);
-  assert.deepEqual([q.w, q.x, q.y, q.z], [S, 0, 0, S]);
+  assertExact(p.toArray(), [1, 0, 0, 0]);
+  assertExact([q.w, q.x, q.y, q.z], [S, 0, 0, S]);
 });
 
 test('Matrix4.rotationQuaternion(q) leaves q usable', () => {
   const q = new Quaternion(0.5, 0.5, 0.5, 0.5);
   Matrix4.rotationQuaternion(q);
-  assert.deepEqual(q.toArray(), [0.5, 0.5, 0.5, 0.5]);
+  assertExact(q.toArray(), [0.5, 0.5, 0.5, 0.5]);
   assert.equal(q.w, 0.5);
 });
 
@@ -171,7 +174,7 @@ test('Quaternion.fromMatrix(m) and m.toQuaternion() leave m usable', () => {
   const m = Matrix4.fromArray(entries);
   Quaternion.fromMatrix(m);
   m.toQuaternion();
-  assert.deepEqual(m.toArray(), entries);
+  assertExact(m.toArray(), entries);
   assert.equal(m.get(1, 0), 1);
 });
 
@@ -192,18 +195,104 @@ test('other binary operations leave both arguments usable', () => {
   z.sub(w);
   z.mul(w);
   z.div(w);
-  assert.deepEqual(p.toArray(), [1, 2, 3, 4]);
-  assert.deepEqual(q.toArray(), [-1, 0.5, 2, 0]);
+  assertExact(p.toArray(), [1, 2, 3, 4]);
+  assertExact(q.toArray(), [-1, 0.5, 2, 0]);
   assert.equal(a.get(2, 2), 1);
-  assert.deepEqual(b.toArray(), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
-  assert.deepEqual([z.re, z.im, w.re, w.im], [1, 2, 3, 4]);
+  assertExact(b.toArray(), [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+  assertExact([z.re, z.im, w.re, w.im], [1, 2, 3, 4]);
 });
 
 test('an object can be passed as both operands (q.mul(q))', () => {
   // (1 + 2i + 3j + 4k)^2 = (1 - 4 - 9 - 16, 2*1*2, 2*1*3, 2*1*4): the vector part commutes with itself.
   const q = new Quaternion(1, 2, 3, 4);
-  assert.deepEqual(q.mul(q).toArray(), [-28, 4, 6, 8]);
-  assert.deepEqual(q.toArray(), [1, 2, 3, 4]);
+  assertExact(q.mul(q).toArray(), [-28, 4, 6, 8]);
+  assertExact(q.toArray(), [1, 2, 3, 4]);
+});
+
+// --- complex numbers ---------------------------------------------------------------------------
+
+test('Complex arg is in (-pi, pi]: arg(-1) is pi, also for -1 - 0i (the conjugate of -1)', () => {
+  // conj(-1 + 0i) = -1 - 0i, which is the number -1 again; its angle is pi, not -pi.
+  assertClose(new Complex(-1, 0).arg(), PI, 0, 'arg(-1 + 0i)');
+  assertClose(new Complex(-1, 0).conj().arg(), PI, 0, 'arg(conj(-1))');
+  assertClose(new Complex(-1, -0).arg(), PI, 0, 'arg(-1 - 0i)');
+});
+
+test('Complex arg of 0 is 0; arg of -i is -pi/2', () => {
+  assert.equal(new Complex(0, 0).arg(), 0);
+  assertClose(new Complex(0, -1).arg(), -HALF_PI, 1e-15, 'arg(-i)');
+});
+
+test('Complex multiplication adds angles and multiplies lengths (polar form)', () => {
+  // 2(cos 0.5 + i sin 0.5) * 3(cos 0.25 + i sin 0.25) = 6(cos 0.75 + i sin 0.75).
+  const z = Complex.fromPolar(2, 0.5).mul(Complex.fromPolar(3, 0.25));
+  assertClose(z.abs(), 6, 1e-14, '|z1 z2|');
+  assertClose(z.arg(), 0.75, 1e-15, 'arg(z1 z2)');
+  // Quotient: lengths divide, angles subtract: (2/3) at 0.25.
+  const w = Complex.fromPolar(2, 0.5).div(Complex.fromPolar(3, 0.25));
+  assertClose([w.abs(), w.arg()], [2 / 3, 0.25], 1e-15, 'z1 / z2');
+});
+
+// --- quaternion basics -----------------------------------------------------------------------
+
+test('identity, fromScalar, fromVector and neg build the lecture quaternions', () => {
+  assertExact(Quaternion.identity().toArray(), [1, 0, 0, 0]);
+  assertExact(Quaternion.fromScalar(2.5).toArray(), [2.5, 0, 0, 0]);
+  assertExact(Quaternion.fromVector(1, -2, 3).toArray(), [0, 1, -2, 3]);
+  assertExact(new Quaternion(1, -2, 3, -4).neg().toArray(), [-1, 2, -3, 4]);
+  assertRefused(() => Quaternion.fromScalar(NaN), 'finite', 'fromScalar(NaN)');
+  assertRefused(() => Quaternion.fromVector(0, Infinity, 0), 'finite', 'fromVector(0, Infinity, 0)');
+});
+
+test('q times q.inverse() is 1 for a non-unit q', () => {
+  const q = new Quaternion(1, 2, 3, 4);
+  assertClose(q.mul(q.inverse()), [1, 0, 0, 0], 1e-15, 'q q^-1');
+  assertClose(q.inverse().mul(q), [1, 0, 0, 0], 1e-15, 'q^-1 q');
+});
+
+test('leftMatrix P of p gives pq = P q (row-major, column vector q)', () => {
+  const rand = mulberry32(3);
+  for (let n = 0; n < 10; n++) {
+    const p = quat([0, 1, 2, 3].map(() => 4 * rand() - 2));
+    const qa = [0, 1, 2, 3].map(() => 4 * rand() - 2);
+    const P = p.leftMatrix();
+    const Pq = [0, 1, 2, 3].map((r) => qa.reduce((sum, qc, c) => sum + P[4 * r + c] * qc, 0));
+    assertClose(Pq, p.mul(quat(qa)), 1e-14, `P q vs pq #${n}`);
+  }
+});
+
+test('Matrix4.rotationAxis(axis, angle) is Matrix4.rotationQuaternion(Quaternion.rotationAxis(axis, angle))', () => {
+  const rand = mulberry32(17);
+  for (let n = 0; n < 20; n++) {
+    const axis = [0, 1, 2].map(() => 4 * rand() - 2);
+    const angle = 8 * rand() - 4;
+    assertClose(
+      Matrix4.rotationAxis(...axis, angle),
+      Matrix4.rotationQuaternion(Quaternion.rotationAxis(...axis, angle)),
+      1e-14,
+      `axis ${axis}, angle ${angle}`,
+    );
+  }
+});
+
+test('toQuaternion of R_q gives q or -q, whichever has w >= 0', () => {
+  const rand = mulberry32(23);
+  for (let n = 0; n < 30; n++) {
+    const a = randomUnitArray(rand);
+    const expected = a[0] >= 0 ? a : a.map((c) => -c);
+    const out = Matrix4.rotationQuaternion(quat(a)).toQuaternion();
+    assert.ok(out.w >= 0, `w >= 0 for ${a}`);
+    assertClose(out, expected, 1e-14, `R_q -> q for ${a}`);
+    assertClose(Quaternion.fromMatrix(Matrix4.rotationQuaternion(quat(a))), expected, 1e-14, `fromMatrix for ${a}`);
+  }
+});
+
+test('fromMatrix accepts rounding noise (1e-8) but refuses a matrix 1e-4 away from a rotation', () => {
+  // Documented tolerance: within 1e-6.
+  const noisy = Matrix4.fromArray([1, 1e-8, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+  assertClose(Quaternion.fromMatrix(noisy), [1, 0, 0, 0], 1e-8, 'nearly the identity');
+  const skewed = Matrix4.fromArray([1, 1e-4, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+  assertRefused(() => Quaternion.fromMatrix(skewed), 'not a rotation', '1e-4 shear');
 });
 
 // --- the Hamilton product and its order as rotations ------------------------------------------
@@ -211,8 +300,8 @@ test('an object can be passed as both operands (q.mul(q))', () => {
 test('p.mul(q) is pq: i.mul(j) is k and j.mul(i) is -k', () => {
   const i = new Quaternion(0, 1, 0, 0);
   const j = new Quaternion(0, 0, 1, 0);
-  assert.deepEqual(i.mul(j).toArray(), [0, 0, 0, 1]);
-  assert.deepEqual(j.mul(i).toArray(), [0, 0, 0, -1]);
+  assertExact(i.mul(j).toArray(), [0, 0, 0, 1]);
+  assertExact(j.mul(i).toArray(), [0, 0, 0, -1]);
 });
 
 test('rotating by a.mul(b) applies b first, then a', () => {
@@ -242,10 +331,10 @@ test('Matrix4 a.mul(b) is AB (translate after scale)', () => {
   // (B's columns mapped by A), BA = [[2,0,0,2],[0,2,0,4],[0,0,2,6],[0,0,0,1]].
   const A = Matrix4.fromArray([1, 0, 0, 1, 0, 1, 0, 2, 0, 0, 1, 3, 0, 0, 0, 1]);
   const B = Matrix4.fromArray([2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 1]);
-  assert.deepEqual(A.mul(B).toArray(), [2, 0, 0, 1, 0, 2, 0, 2, 0, 0, 2, 3, 0, 0, 0, 1]);
-  assert.deepEqual(B.mul(A).toArray(), [2, 0, 0, 2, 0, 2, 0, 4, 0, 0, 2, 6, 0, 0, 0, 1]);
+  assertExact(A.mul(B).toArray(), [2, 0, 0, 1, 0, 2, 0, 2, 0, 0, 2, 3, 0, 0, 0, 1]);
+  assertExact(B.mul(A).toArray(), [2, 0, 0, 2, 0, 2, 0, 4, 0, 0, 2, 6, 0, 0, 0, 1]);
   // (AB)(1, 1, 1): scale first to (2, 2, 2), then translate to (3, 4, 5).
-  assert.deepEqual(A.mul(B).transformPoint(1, 1, 1), [3, 4, 5]);
+  assertExact(A.mul(B).transformPoint(1, 1, 1), [3, 4, 5]);
 });
 
 test('Matrix4 a.mul(b) is AB (two shears)', () => {
@@ -253,14 +342,14 @@ test('Matrix4 a.mul(b) is AB (two shears)', () => {
   // AB = [[1+6, 2], [3, 1]] = [[7,2],[3,1]]; BA = [[1, 2], [3, 6+1]] = [[1,2],[3,7]].
   const A = Matrix4.fromArray([1, 2, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
   const B = Matrix4.fromArray([1, 0, 0, 0, 3, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
-  assert.deepEqual(A.mul(B).toArray(), [7, 2, 0, 0, 3, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
-  assert.deepEqual(B.mul(A).toArray(), [1, 2, 0, 0, 3, 7, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+  assertExact(A.mul(B).toArray(), [7, 2, 0, 0, 3, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+  assertExact(B.mul(A).toArray(), [1, 2, 0, 0, 3, 7, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
 });
 
 test('Matrix4 a.mul(b) agrees with the row-major product computed in JS', () => {
   const a = Array.from({ length: 16 }, (_, k) => k + 1);
   const b = Array.from({ length: 16 }, (_, k) => (k % 5) - 2);
-  assert.deepEqual(Matrix4.fromArray(a).mul(Matrix4.fromArray(b)).toArray(), matMul(a, b));
+  assertExact(Matrix4.fromArray(a).mul(Matrix4.fromArray(b)).toArray(), matMul(a, b));
 });
 
 test('get(row, col) reads row-major as printed: rotationAxis(0,0,1,pi/2).get(0,1) is -1', () => {
@@ -277,19 +366,19 @@ test('fromArray, get and toArray agree: values[4*row + col] is get(row, col)', (
   for (let r = 0; r < 4; r++) {
     for (let c = 0; c < 4; c++) assert.equal(m.get(r, c), values[4 * r + c], `get(${r}, ${c})`);
   }
-  assert.deepEqual(m.toArray(), values);
+  assertExact(m.toArray(), values);
 });
 
 test('Matrix4.fromArray accepts a Float64Array', () => {
   const values = Float64Array.from({ length: 16 }, (_, k) => k);
-  assert.deepEqual(Matrix4.fromArray(values).toArray(), Array.from(values));
+  assertExact(Matrix4.fromArray(values).toArray(), Array.from(values));
 });
 
 test('transpose swaps rows and columns', () => {
   const values = Array.from({ length: 16 }, (_, k) => k);
   const t = Matrix4.fromArray(values).transpose();
   // Entry (r, c) of the transpose is entry (c, r) = 4c + r of the original.
-  assert.deepEqual(t.toArray(), [0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15]);
+  assertExact(t.toArray(), [0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15]);
   assert.equal(t.get(0, 3), 12);
 });
 
@@ -508,9 +597,26 @@ test('after thrown errors the module still works (no panic killed the WASM insta
   for (let round = 0; round < 50; round++) {
     for (const f of failing) assert.throws(f, (e) => e instanceof Error && !(e instanceof WebAssembly.RuntimeError));
   }
-  assert.deepEqual(new Quaternion(0, 1, 0, 0).mul(new Quaternion(0, 0, 1, 0)).toArray(), [0, 0, 0, 1]);
-  assert.deepEqual(new Complex(1, 2).mul(new Complex(3, 4)).toString(), '-5 + 10i');
+  assertExact(new Quaternion(0, 1, 0, 0).mul(new Quaternion(0, 0, 1, 0)).toArray(), [0, 0, 0, 1]);
+  assert.equal(new Complex(1, 2).mul(new Complex(3, 4)).toString(), '-5 + 10i');
   assert.equal(Matrix4.identity().get(3, 3), 1);
+});
+
+test('m.get with a row or column that is not an integer 0 to 3 (NaN, 0.5, -1) throws', () => {
+  // Documented: "Throws outside that range". NaN, 0.5 and -1 are not rows; reading entry (0, 0)
+  // instead, or naming row 4294967295 in the message, would puzzle a student.
+  const m = Matrix4.fromArray(Array.from({ length: 16 }, (_, k) => k + 1));
+  assertRefused(() => m.get(NaN, 0), 'row', 'get(NaN, 0)');
+  assertRefused(() => m.get(0.5, 0), 'row', 'get(0.5, 0)');
+  const e = assertRefused(() => m.get(-1, 0), 'does not exist', 'get(-1, 0)');
+  assert.ok(!e.message.includes('4294967295'), `get(-1, 0) message: ${e.message}`);
+});
+
+test('q.scale(s) that overflows throws instead of returning Infinity components', () => {
+  // 1e300 * 1e300 = 1e600 is no double. A Quaternion is documented to hold finite components
+  // (the constructor refuses Infinity, exp and pow check "too large"); an infinite one turns
+  // into NaN later (normalize, rotate).
+  assertRefused(() => new Quaternion(1e300, 1e300, 0, 0).scale(1e300), 'finite', 'scale overflow');
 });
 
 // --- equals and sameRotation ------------------------------------------------------------------
@@ -560,8 +666,8 @@ test('sameRotation normalizes: q and 3q (and -0.5q) are the same rotation', () =
 // --- axis-angle and Euler angles ---------------------------------------------------------------
 
 test('toAxisAngle of the identity is [1, 0, 0, 0]', () => {
-  assert.deepEqual(Quaternion.identity().toAxisAngle(), [1, 0, 0, 0]);
-  assert.deepEqual(new Quaternion(2, 0, 0, 0).toAxisAngle(), [1, 0, 0, 0]);
+  assertExact(Quaternion.identity().toAxisAngle(), [1, 0, 0, 0]);
+  assertExact(new Quaternion(2, 0, 0, 0).toAxisAngle(), [1, 0, 0, 0]);
 });
 
 test('toAxisAngle returns a unit axis and an angle in [0, pi] that rebuild the rotation', () => {
@@ -640,7 +746,7 @@ test('fromEuler(order, ...toEuler(order)) is the same rotation at gimbal lock, a
       // Documented: the angle applied first to a vector (last for intrinsic, first for
       // extrinsic orders) is 0 at gimbal lock.
       const first = order.endsWith('Ex') ? angles[0] : angles[2];
-      assert.equal(first, 0, `${label}: the angle applied first is 0, got ${angles}`);
+      assert.ok(first === 0, `${label}: the angle applied first is 0, got ${angles}`);
     }
   }
 });
@@ -764,9 +870,14 @@ test('slerp output has norm 1, also for non-unit inputs (which are normalized fi
 
 test('lerp of non-unit quaternions is raw: (1 - t) q0 + t q1, not normalized', () => {
   // t = 0.25: 0.75 (2, 0, 0, 0) + 0.25 (0, 0, 0, 4) = (1.5, 0, 0, 1), norm sqrt(3.25).
-  assert.deepEqual(lerp(new Quaternion(2, 0, 0, 0), new Quaternion(0, 0, 0, 4), 0.25).toArray(), [1.5, 0, 0, 1]);
+  assertExact(lerp(new Quaternion(2, 0, 0, 0), new Quaternion(0, 0, 0, 4), 0.25).toArray(), [1.5, 0, 0, 1]);
   // No sign flip for a negative dot: 0.5 (1, 0, 0, 0) + 0.5 (-2, 0, 2, 0) = (-0.5, 0, 1, 0).
-  assert.deepEqual(lerp(new Quaternion(1, 0, 0, 0), new Quaternion(-2, 0, 2, 0), 0.5).toArray(), [-0.5, 0, 1, 0]);
+  assertExact(lerp(new Quaternion(1, 0, 0, 0), new Quaternion(-2, 0, 2, 0), 0.5).toArray(), [-0.5, 0, 1, 0]);
+});
+
+test('nlerp refuses an extrapolation that passes through the zero quaternion', () => {
+  // q0 + t (q1 - q0) with q0 = 1, q1 = 2, t = -1: 1 - 1 = 0, which has no direction.
+  assertRefused(() => nlerp(new Quaternion(1, 0, 0, 0), new Quaternion(2, 0, 0, 0), -1), 'zero quaternion', 'nlerp to 0');
 });
 
 test('nlerp output has norm 1', () => {
@@ -781,9 +892,9 @@ test('slerp with shortest omitted (or null/undefined) equals shortest = true', (
   assert.ok(q0.dot(q1) < 0);
   for (const f of [slerp, slerpPower]) {
     const shortest = f(q0, q1, 0.4, true).toArray();
-    assert.deepEqual(f(q0, q1, 0.4).toArray(), shortest, `${f.name} omitted`);
-    assert.deepEqual(f(q0, q1, 0.4, undefined).toArray(), shortest, `${f.name} undefined`);
-    assert.deepEqual(f(q0, q1, 0.4, null).toArray(), shortest, `${f.name} null`);
+    assertExact(f(q0, q1, 0.4).toArray(), shortest, `${f.name} omitted`);
+    assertExact(f(q0, q1, 0.4, undefined).toArray(), shortest, `${f.name} undefined`);
+    assertExact(f(q0, q1, 0.4, null).toArray(), shortest, `${f.name} null`);
     assert.ok(!f(q0, q1, 0.4, false).equals(f(q0, q1, 0.4, true)), `${f.name}: false takes the other path`);
   }
 });
@@ -794,6 +905,51 @@ test('slerp midpoint between 90 degrees about x and 90 degrees about y', () => {
   const out = slerp(new Quaternion(S, S, 0, 0), new Quaternion(S, 0, S, 0), 0.5);
   const k = S / Math.sqrt(3);
   assertClose(out, [2 * k, k, k, 0], 1e-15, 'slerp midpoint');
+});
+
+// --- extreme but finite magnitudes: the same rotation, never NaN ------------------------------
+
+/** Asserts a / scale is close to b component-wise (a relative check for huge or tiny values). */
+function assertScaled(actual, expected, scale, tol, label) {
+  assertClose(plain(actual).map((c) => c / scale), expected, tol, label);
+}
+
+test('a tiny (subnormal) quaternion 1e-310 (1, 0, 0, 1) still has a norm and rotates 90 degrees about z', () => {
+  // 1e-310 (1, 0, 0, 1) is a positive multiple of (a, 0, 0, a), a = 1/sqrt 2: 90 degrees about z.
+  const q = new Quaternion(1e-310, 0, 0, 1e-310);
+  assertClose(q.norm() / 1e-310, Math.SQRT2, 1e-9, 'norm / 1e-310');
+  assertClose(q.normalize(), [S, 0, 0, S], 1e-9, 'normalize');
+  assertClose(q.rotate(1, 0, 0), [0, 1, 0], 1e-9, 'rotate x');
+  assertClose(q.toAxisAngle(), [0, 0, 1, HALF_PI], 1e-9, 'toAxisAngle');
+  assert.equal(q.sameRotation(Quaternion.rotationAxis(0, 0, 1, HALF_PI)), true, 'sameRotation');
+});
+
+test('a huge quaternion 1.7e308 (1, 0, 0, 1) normalizes and rotates 90 degrees about z', () => {
+  // Its norm 2.4e308 is no double, but q/|q| = (a, 0, 0, a) is.
+  const q = new Quaternion(1.7e308, 0, 0, 1.7e308);
+  assertClose(q.normalize(), [S, 0, 0, S], 1e-12, 'normalize');
+  assertClose(q.rotate(1, 0, 0), [0, 1, 0], 1e-12, 'rotate x');
+  assertClose(q.toAxisAngle(), [0, 0, 1, HALF_PI], 1e-12, 'toAxisAngle');
+  assert.equal(q.sameRotation(Quaternion.rotationAxis(0, 0, 1, HALF_PI)), true, 'sameRotation');
+});
+
+test('log and pow keep the direction of the vector part for |q| near 1e200 and 1e-200', () => {
+  // q = s (1, 0, 0, 1): |q| = s sqrt 2, angle acos(1/sqrt 2) = pi/4, direction z, so
+  // log q = (ln(s sqrt 2), 0, 0, pi/4) and q^(1/2) = sqrt(s sqrt 2) (cos(pi/8), 0, 0, sin(pi/8)).
+  for (const s of [1e200, 1e-200]) {
+    const q = new Quaternion(s, 0, 0, s);
+    assertClose(q.log(), [Math.log(s) + 0.5 * Math.LN2, 0, 0, PI / 4], 1e-12, `log, s = ${s}`);
+    const root = Math.sqrt(s) * 2 ** 0.25;
+    assertScaled(q.pow(0.5), [Math.cos(PI / 8), 0, 0, Math.sin(PI / 8)], root, 1e-12, `pow(0.5), s = ${s}`);
+  }
+});
+
+test('rotationAxis normalizes very long and very short axes (0, 0, 1e200) and (0, 0, 1e-200)', () => {
+  // (0, 0, s) / s = (0, 0, 1) for any s > 0: a quarter turn about z, (a, 0, 0, a).
+  for (const s of [1e200, 1e-200]) {
+    assertClose(Quaternion.rotationAxis(0, 0, s, HALF_PI), [S, 0, 0, S], 1e-15, `quaternion, axis z * ${s}`);
+    assertClose(Matrix4.rotationAxis(0, 0, s, HALF_PI).get(0, 1), -1, 1e-15, `matrix (0, 1), axis z * ${s}`);
+  }
 });
 
 // --- formatting and return types --------------------------------------------------------------

@@ -1,0 +1,299 @@
+//! The spinning-object scene: its geometry natively (projection, depth order, back faces), and
+//! in Chromium the renderer's real pixels read back from a canvas.
+
+mod common;
+
+use std::f64::consts::FRAC_PI_2;
+
+use common::*;
+use glam::{DQuat, DVec3};
+use quaternion_playground::quaternion::IDENTITY;
+use quaternion_playground::rotation::rotation_axis;
+use quaternion_playground::scene::*;
+use quaternion_playground::MathError;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+const W: f64 = 240.0;
+const H: f64 = 180.0;
+
+#[wasm_bindgen_test(unsupported = test)]
+fn origin_projects_to_the_centre_of_the_viewport() {
+    let camera = Camera::default();
+    let p = camera.project(DVec3::ZERO, W, H);
+    assert_all_close("origin on screen", &[p.x, p.y], &[W / 2.0, H / 2.0], 1e-12);
+    assert_close(
+        "origin depth is the camera distance",
+        p.depth,
+        camera.distance,
+        1e-12,
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn camera_without_orbit_sees_x_right_y_up() {
+    let camera = Camera {
+        yaw: 0.0,
+        pitch: 0.0,
+        ..Camera::default()
+    };
+    let focal = 0.5 * H / (0.5 * camera.fov).tan();
+    let right = camera.project(DVec3::X, W, H);
+    assert_all_close(
+        "x goes right by focal / distance",
+        &[right.x, right.y],
+        &[W / 2.0 + focal / camera.distance, H / 2.0],
+        1e-12,
+    );
+    let up = camera.project(DVec3::Y, W, H);
+    assert!(up.y < H / 2.0, "y is up, screen y grows down: {}", up.y);
+    let near = camera.project(DVec3::Z, W, H);
+    assert_close(
+        "z points at the viewer",
+        near.depth,
+        camera.distance - 1.0,
+        1e-12,
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn positive_yaw_moves_the_camera_towards_x() {
+    let camera = Camera {
+        yaw: FRAC_PI_2,
+        pitch: 0.0,
+        ..Camera::default()
+    };
+    let p = camera.project(DVec3::X, W, H);
+    assert_close(
+        "+x is nearest after a quarter yaw",
+        p.depth,
+        camera.distance - 1.0,
+        1e-12,
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn frame_is_sorted_far_to_near_with_six_faces_and_three_labels() {
+    let camera = Camera::default();
+    let mut rng = Rng::new(60);
+    for _ in 0..50 {
+        let q = rng.unit_quaternion();
+        let drawn = spinner_frame(q, DVec3::Y, &camera, W, H).expect("unit");
+        assert!(
+            drawn.windows(2).all(|w| w[0].depth >= w[1].depth),
+            "not sorted far to near"
+        );
+        let faces: Vec<bool> = drawn
+            .iter()
+            .filter_map(|d| match d.primitive {
+                Primitive::Face { facing, .. } => Some(facing),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(faces.len(), 6);
+        let front = faces.iter().filter(|f| **f).count();
+        assert!(
+            (1..=3).contains(&front),
+            "a cube shows one to three faces, got {front}"
+        );
+        let labels = drawn
+            .iter()
+            .filter(|d| matches!(d.primitive, Primitive::Label { .. }))
+            .count();
+        assert_eq!(labels, 3);
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn face_towards_the_camera_is_front_and_the_opposite_is_back() {
+    let camera = Camera {
+        yaw: 0.0,
+        pitch: 0.0,
+        ..Camera::default()
+    };
+    let drawn = spinner_frame(IDENTITY, DVec3::Y, &camera, W, H).expect("unit");
+    let faces: Vec<(f64, bool)> = drawn
+        .iter()
+        .filter_map(|d| match d.primitive {
+            Primitive::Face { facing, .. } => Some((d.depth, facing)),
+            _ => None,
+        })
+        .collect();
+    // Looking straight down -z: only the +z face (nearest, depth distance - 0.8) faces us.
+    let front: Vec<_> = faces.iter().filter(|f| f.1).collect();
+    assert_eq!(front.len(), 1, "faces: {faces:?}");
+    assert_close(
+        "the front face is the +z face",
+        front[0].0,
+        camera.distance - 0.8,
+        1e-12,
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn spinner_turns_at_its_speed_about_its_axis() {
+    let mut s = Spinner::default();
+    s.set_axis(DVec3::new(0.0, 0.0, 3.0)).expect("nonzero");
+    s.set_speed(FRAC_PI_2).expect("finite");
+    s.advance(1.0).expect("finite");
+    assert_close("angle after 1 s at pi/2 rad/s", s.angle(), FRAC_PI_2, 1e-15);
+    assert_quat(
+        "orientation",
+        s.orientation(),
+        rotation_axis(DVec3::Z, FRAC_PI_2).expect("axis"),
+        1e-15,
+    );
+    s.advance(-2.0).expect("finite");
+    assert_close(
+        "angles wrap into [0, 2 pi)",
+        s.angle(),
+        3.0 * FRAC_PI_2,
+        1e-15,
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn bad_spinner_input_keeps_the_last_good_state() {
+    let mut s = Spinner::default();
+    s.set_axis(DVec3::X).expect("nonzero");
+    s.set_speed(1.0).expect("finite");
+    assert_eq!(s.set_axis(DVec3::ZERO), Err(MathError::ZeroAxis));
+    assert!(s.set_speed(f64::NAN).is_err());
+    assert!(s.advance(f64::INFINITY).is_err());
+    assert_vec3("axis kept", s.axis(), DVec3::X, 0.0);
+    assert_close("speed kept", s.speed(), 1.0, 0.0);
+    assert!(spinner_frame(
+        DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0),
+        DVec3::X,
+        &Camera::default(),
+        W,
+        H
+    )
+    .is_err());
+    assert!(
+        check_viewport(0.0, 10.0, 1.0).is_err() && check_viewport(10.0, 10.0, f64::NAN).is_err()
+    );
+}
+
+#[cfg(target_arch = "wasm32")]
+mod in_the_browser {
+    use super::*;
+    use quaternion_playground::bindings::SpinScene;
+    use quaternion_playground::renderer::{draw, BACKGROUND};
+    use wasm_bindgen::JsCast;
+    use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+    fn canvas(width: u32, height: u32) -> CanvasRenderingContext2d {
+        let document = web_sys::window()
+            .expect("window")
+            .document()
+            .expect("document");
+        let canvas: HtmlCanvasElement = document
+            .create_element("canvas")
+            .expect("canvas")
+            .dyn_into()
+            .expect("a canvas");
+        canvas.set_width(width);
+        canvas.set_height(height);
+        canvas
+            .get_context("2d")
+            .expect("2d")
+            .expect("2d context")
+            .dyn_into()
+            .expect("a 2d context")
+    }
+
+    fn pixel(ctx: &CanvasRenderingContext2d, x: f64, y: f64) -> [u8; 3] {
+        let data = ctx
+            .get_image_data(x.round(), y.round(), 1.0, 1.0)
+            .expect("pixels")
+            .data();
+        [data[0], data[1], data[2]]
+    }
+
+    /// The screen point 3/4 of the way along body axis `axis` (outside the cube).
+    fn along_axis(camera: &Camera, axis: DVec3, scale: f64) -> (f64, f64) {
+        let p = camera.project(axis * 1.3, W, H);
+        (p.x * scale, p.y * scale)
+    }
+
+    fn dominant(rgb: [u8; 3]) -> usize {
+        (0..3).max_by_key(|i| rgb[*i]).unwrap_or(0)
+    }
+
+    #[wasm_bindgen_test]
+    fn renderer_draws_x_red_y_green_z_blue_on_the_background() {
+        let ctx = canvas(W as u32, H as u32);
+        let camera = Camera::default();
+        let drawn =
+            spinner_frame(IDENTITY, DVec3::new(1.0, 1.0, 0.0), &camera, W, H).expect("unit");
+        draw(&ctx, &drawn, W, H, 1.0).expect("drawing works");
+        assert_eq!(
+            pixel(&ctx, 2.0, 2.0),
+            BACKGROUND,
+            "corner shows the background"
+        );
+        for (axis, channel) in [(DVec3::X, 0), (DVec3::Y, 1), (DVec3::Z, 2)] {
+            let (x, y) = along_axis(&camera, axis, 1.0);
+            let rgb = pixel(&ctx, x, y);
+            assert_eq!(
+                dominant(rgb),
+                channel,
+                "pixel at ({x:.1}, {y:.1}) on the {axis:?} axis is {rgb:?}"
+            );
+        }
+    }
+
+    #[wasm_bindgen_test]
+    fn renderer_is_sharp_at_pixel_ratio_two() {
+        let ctx = canvas(2 * W as u32, 2 * H as u32);
+        let camera = Camera::default();
+        let drawn = spinner_frame(IDENTITY, DVec3::Y, &camera, W, H).expect("unit");
+        draw(&ctx, &drawn, W, H, 2.0).expect("drawing works");
+        let (x, y) = along_axis(&camera, DVec3::X, 2.0);
+        assert_eq!(
+            dominant(pixel(&ctx, x, y)),
+            0,
+            "x axis at double resolution"
+        );
+        assert_eq!(
+            pixel(&ctx, 2.0 * W - 3.0, 2.0 * H - 3.0),
+            BACKGROUND,
+            "the whole backing store is painted"
+        );
+    }
+
+    #[wasm_bindgen_test]
+    fn spin_scene_draws_and_keeps_its_axis_after_bad_input() {
+        let ctx = canvas(W as u32, H as u32);
+        let mut scene = SpinScene::new(ctx.clone(), W, H, 1.0)
+            .map_err(|_| "new")
+            .expect("a scene");
+        scene
+            .set_axis(0.0, 0.0, 1.0)
+            .map_err(|_| "axis")
+            .expect("nonzero axis");
+        scene
+            .set_speed(FRAC_PI_2)
+            .map_err(|_| "speed")
+            .expect("finite");
+        scene.frame(1.0).map_err(|_| "frame").expect("a frame");
+        assert!(
+            scene.set_axis(0.0, 0.0, 0.0).is_err(),
+            "the zero axis is refused"
+        );
+        scene
+            .frame(1.0)
+            .map_err(|_| "frame")
+            .expect("still drawing");
+        let q = scene.orientation().value();
+        assert_quat(
+            "two seconds at pi/2 about z",
+            q,
+            rotation_axis(DVec3::Z, 2.0 * FRAC_PI_2).expect("axis"),
+            1e-12,
+        );
+        assert_eq!(pixel(&ctx, 2.0, 2.0), BACKGROUND);
+    }
+}
