@@ -594,13 +594,33 @@ fn extreme_but_finite_magnitudes_keep_their_direction() {
     let a = FRAC_1_SQRT_2;
     for m in [1e-310, 1e-200, 1e200, 1.7e308] {
         let q = quaternion(m, 0.0, 0.0, m);
-        assert_quat(&format!("normalize at {m:e}"), normalize(q).expect("nonzero"), quaternion(a, 0.0, 0.0, a), 1e-15);
-        assert_vec3(&format!("rotate at {m:e}"), rotate_vector(q, DVec3::X).expect("nonzero"), DVec3::Y, 1e-15);
+        assert_quat(
+            &format!("normalize at {m:e}"),
+            normalize(q).expect("nonzero"),
+            quaternion(a, 0.0, 0.0, a),
+            1e-15,
+        );
+        assert_vec3(
+            &format!("rotate at {m:e}"),
+            rotate_vector(q, DVec3::X).expect("nonzero"),
+            DVec3::Y,
+            1e-15,
+        );
         if m > 1e-300 && m < 1e300 {
             let inv = inverse(q).expect("nonzero");
-            assert_quat(&format!("q q^-1 at {m:e}"), hamilton_product(q, inv), IDENTITY, 1e-15);
+            assert_quat(
+                &format!("q q^-1 at {m:e}"),
+                hamilton_product(q, inv),
+                IDENTITY,
+                1e-15,
+            );
             let l = log(q).expect("nonzero");
-            assert_all_close(&format!("log direction at {m:e}"), &[l.x, l.y, l.z], &[0.0, 0.0, FRAC_PI_4], 1e-15);
+            assert_all_close(
+                &format!("log direction at {m:e}"),
+                &[l.x, l.y, l.z],
+                &[0.0, 0.0, FRAC_PI_4],
+                1e-15,
+            );
         }
     }
 }

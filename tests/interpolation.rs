@@ -411,20 +411,20 @@ fn renormalizing_removes_f32_drift() {
     let axis = Vec3::new(0.3, -1.0, 0.5).normalize();
     let step = Quat::from_axis_angle(axis, std::f32::consts::TAU / steps as f32);
     let (mut raw, mut renormalized) = (Quat::IDENTITY, Quat::IDENTITY);
-    for i in 0..steps {
+    for _ in 0..steps {
         raw *= step;
-        renormalized *= step;
-        if i % 100 == 0 {
-            renormalized = renormalized.normalize();
-        }
+        renormalized = (renormalized * step).normalize();
     }
     let raw_drift = (raw.length() - 1.0).abs();
     let fixed_drift = (renormalized.length() - 1.0).abs();
     assert!(
-        raw_drift > 1e-5,
-        "f32 drift after 1e5 products: {raw_drift:e} (expected about 3e-4)"
+        raw_drift > 1e-6,
+        "f32 drift after 1e5 products: {raw_drift:e} (about 1e-5 to 3e-4, depending on the target)"
     );
-    assert!(fixed_drift < 1e-5, "renormalized drift: {fixed_drift:e}");
+    assert!(
+        fixed_drift <= 3e-7,
+        "renormalized drift: {fixed_drift:e} (a few f32 ulps at most)"
+    );
     assert!(
         fixed_drift * 10.0 < raw_drift,
         "renormalizing helps: {fixed_drift:e} vs {raw_drift:e}"

@@ -84,6 +84,10 @@ async function main() {
   let lastTime = null;
   let lastReadout = -Infinity;
 
+  // Axis and angle on lines of their own (CSS: display block); the text reads as one sentence.
+  const axisAngleParts = [document.createElement('span'), document.createElement('span')];
+  ui.axisAngle.replaceChildren(...axisAngleParts);
+
   function updateReadout() {
     const angle = scene.angle;
     const q = scene.orientation();
@@ -97,7 +101,8 @@ async function main() {
     const [ax, ay, az, a] = axisAngle;
     setText(ui.angle, `${fmt(angle)} rad (${degrees(angle)})`);
     setText(ui.quaternion, `(${fmt(w)}, ${fmt(x)}, ${fmt(y)}, ${fmt(z)})`);
-    setText(ui.axisAngle, `axis (${fmt(ax)}, ${fmt(ay)}, ${fmt(az)}), angle ${fmt(a)} rad (${degrees(a)})`);
+    setText(axisAngleParts[0], `axis (${fmt(ax)}, ${fmt(ay)}, ${fmt(az)}),`);
+    setText(axisAngleParts[1], ` angle ${fmt(a)} rad (${degrees(a)})`);
   }
 
   /** Something went wrong inside the loop: stop rather than throw 60 times a second. */
