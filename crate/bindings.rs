@@ -94,7 +94,7 @@ fn index(what: &str, value: f64) -> Result<usize, JsError> {
         Ok(value as usize)
     } else {
         Err(JsError::new(&format!(
-            "that matrix entry does not exist: the {what} index must be 0, 1, 2 or 3, not {value}"
+            "that matrix entry does not exist: the {what} index must be an integer from 0 to 3, not {value}"
         )))
     }
 }
