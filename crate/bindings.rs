@@ -636,6 +636,12 @@ impl SpinScene {
         Ok(())
     }
 
+    /// Puts the camera back where it started.
+    #[wasm_bindgen(js_name = resetCamera)]
+    pub fn reset_camera(&mut self) {
+        self.camera = Camera::default();
+    }
+
     /// The current orientation, `rotationAxis(axis, angle)`.
     pub fn orientation(&self) -> Quaternion {
         Quaternion(self.spinner.orientation())

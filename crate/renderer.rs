@@ -8,6 +8,11 @@ use crate::scene::{Drawn, Primitive, Rgb};
 /// The background colour of the scene.
 pub const BACKGROUND: Rgb = [18, 22, 33];
 
+/// `color` mixed with white by `amount` in [0, 1], for text that must stand out on the background.
+fn lighten(color: Rgb, amount: f64) -> Rgb {
+    color.map(|c| (c as f64 + (255.0 - c as f64) * amount).round() as u8)
+}
+
 fn css(color: Rgb, scale: f64) -> String {
     let c = |v: u8| ((v as f64 * scale).round().clamp(0.0, 255.0)) as u8;
     format!("rgb({}, {}, {})", c(color[0]), c(color[1]), c(color[2]))
@@ -34,7 +39,7 @@ pub fn draw(
     ctx.set_line_join("round");
     ctx.set_text_align("center");
     ctx.set_text_baseline("middle");
-    ctx.set_font("bold 16px system-ui, sans-serif");
+    ctx.set_font("bold 22px system-ui, sans-serif");
     for drawn in primitives {
         match &drawn.primitive {
             Primitive::Face {
@@ -80,8 +85,12 @@ pub fn draw(
                 ctx.stroke();
             }
             Primitive::Label { at, text, color } => {
+                // A background-coloured outline keeps the letter readable over lines and faces.
                 ctx.set_global_alpha(1.0);
-                ctx.set_fill_style_str(&css(*color, 1.0));
+                ctx.set_stroke_style_str(&css(BACKGROUND, 1.0));
+                ctx.set_line_width(5.0);
+                ctx.stroke_text(text, at[0], at[1])?;
+                ctx.set_fill_style_str(&css(lighten(*color, 0.35), 1.0));
                 ctx.fill_text(text, at[0], at[1])?;
             }
         }

@@ -41,7 +41,7 @@ impl Default for Camera {
         Camera {
             yaw: 0.6,
             pitch: 0.45,
-            distance: 6.0,
+            distance: 5.5,
             fov: 0.75,
         }
     }
@@ -69,11 +69,12 @@ impl Camera {
 
     /// Perspective projection of the world point `p` onto a `width` x `height` viewport: the
     /// origin lands in the centre; one world unit at the origin spans
-    /// `height / (2 tan(fov/2) distance)` pixels.
+    /// `min(width, height) / (2 tan(fov/2) distance)` pixels, so the object fits tall and wide
+    /// viewports alike (`fov` is the field of view across the shorter side).
     pub fn project(&self, p: DVec3, width: f64, height: f64) -> Projected {
         let v = self.to_view(p);
         let depth = (self.distance - v.z).max(1e-6);
-        let focal = 0.5 * height / (0.5 * self.fov).tan();
+        let focal = 0.5 * width.min(height) / (0.5 * self.fov).tan();
         Projected {
             x: 0.5 * width + focal * v.x / depth,
             y: 0.5 * height - focal * v.y / depth,
@@ -238,13 +239,15 @@ pub fn spinner_frame(
         });
     }
 
-    let mut line = |from: DVec3, to: DVec3, color: Rgb, width: f64, pieces: usize| {
+    // At equal depth, later (nearer) wins: body axes are biased over the rotation axis, and
+    // labels over both, so a rotation axis along a body axis does not hide it.
+    let mut line = |from: DVec3, to: DVec3, color: Rgb, width: f64, pieces: usize, bias: f64| {
         for piece in 0..pieces {
             let a = from.lerp(to, piece as f64 / pieces as f64);
             let b = from.lerp(to, (piece + 1) as f64 / pieces as f64);
             let (pa, pb) = (project(a), project(b));
             drawn.push(Drawn {
-                depth: 0.5 * (pa.depth + pb.depth) - 1e-3,
+                depth: 0.5 * (pa.depth + pb.depth) - bias,
                 primitive: Primitive::Line {
                     from: [pa.x, pa.y],
                     to: [pb.x, pb.y],
@@ -259,10 +262,10 @@ pub fn spinner_frame(
         (DVec3::Y, Y_COLOR),
         (DVec3::Z, Z_COLOR),
     ] {
-        line(DVec3::ZERO, turn(axis * 1.7), color, 3.0, 12);
+        line(DVec3::ZERO, turn(axis * 1.7), color, 3.0, 12, 2e-3);
     }
     let a = rotation_axis.normalize_or_zero();
-    line(-a * 2.2, a * 2.2, ROTATION_AXIS_COLOR, 2.0, 16);
+    line(-a * 2.2, a * 2.2, ROTATION_AXIS_COLOR, 2.0, 16, 1e-3);
 
     for (axis, color, text) in [
         (DVec3::X, X_COLOR, "x"),
@@ -271,7 +274,7 @@ pub fn spinner_frame(
     ] {
         let p = project(turn(axis * 1.95));
         drawn.push(Drawn {
-            depth: p.depth - 1e-3,
+            depth: p.depth - 5e-3,
             primitive: Primitive::Label {
                 at: [p.x, p.y],
                 text,

@@ -48,6 +48,14 @@ fn camera_without_orbit_sees_x_right_y_up() {
     );
     let up = camera.project(DVec3::Y, W, H);
     assert!(up.y < H / 2.0, "y is up, screen y grows down: {}", up.y);
+    let tall = camera.project(DVec3::X, 100.0, 300.0);
+    let tall_focal = 0.5 * 100.0 / (0.5 * camera.fov).tan();
+    assert_close(
+        "a tall viewport scales by its width",
+        tall.x,
+        50.0 + tall_focal / camera.distance,
+        1e-12,
+    );
     let near = camera.project(DVec3::Z, W, H);
     assert_close(
         "z points at the viewer",

@@ -249,6 +249,7 @@ async function main() {
   ui.reset.addEventListener('click', () => {
     try {
       scene.setAngle(0);
+      scene.resetCamera();
     } catch (err) {
       showMessage(errorText(err));
       return;
@@ -281,7 +282,8 @@ async function main() {
     const dy = e.clientY - drag.y;
     drag.x = e.clientX;
     drag.y = e.clientY;
-    if (dx !== 0 || dy !== 0) orbit(dx * ORBIT_PER_PIXEL, dy * ORBIT_PER_PIXEL);
+    // Grab and turn: dragging right swings the camera left, so the object follows the pointer.
+    if (dx !== 0 || dy !== 0) orbit(-dx * ORBIT_PER_PIXEL, dy * ORBIT_PER_PIXEL);
   });
   const endDrag = (e) => {
     if (!drag || e.pointerId !== drag.id) return;
@@ -292,7 +294,7 @@ async function main() {
   ui.canvas.addEventListener('pointercancel', endDrag);
   ui.canvas.addEventListener('lostpointercapture', endDrag);
 
-  const KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+  const KEYS = { ArrowLeft: [1, 0], ArrowRight: [-1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
   ui.canvas.addEventListener('keydown', (e) => {
     const step = KEYS[e.key];
     if (!step || e.altKey || e.ctrlKey || e.metaKey) return;

@@ -9,14 +9,13 @@ export default defineConfig({
   build: {
     outDir: 'dist',
     emptyOutDir: true,
-    // Top-level await in main.js and the wasm-bindgen loader.
+    // Browsers with WebAssembly and ES modules; no legacy transforms needed.
     target: 'es2022',
     // Never inline the .wasm (or anything else) as a data: URL.
     assetsInlineLimit: 0,
   },
-  server: {
-    // The page has a Content-Security-Policy meta tag; Vite's dev client needs only
-    // 'self' scripts and a ws: connection (allowed there by connect-src).
-    strictPort: false,
-  },
+  // The page's Content-Security-Policy meta tag (index.html) holds in dev too: Vite's dev client
+  // is a 'self' script, and its HMR WebSocket to the same host and port is 'self' under CSP
+  // level 3 (default-src), so no connect-src ws: is needed. The CSS is a <link>, not a
+  // JS-imported module, because Vite injects those as inline <style> in dev (style-src 'self').
 });

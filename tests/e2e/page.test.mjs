@@ -56,7 +56,9 @@ async function openPage(url, contextOptions = {}) {
   const page = await context.newPage();
   page.setDefaultTimeout(10_000);
   const problems = [];
+  const logs = [];
   page.on('console', (msg) => {
+    logs.push(`${msg.type()}: ${msg.text()}`);
     if (msg.type() === 'error' || msg.type() === 'warning') {
       const where = msg.location()?.url ? ` (${msg.location().url}:${msg.location().lineNumber})` : '';
       problems.push(`console.${msg.type()}: ${msg.text()}${where}`);
@@ -83,7 +85,7 @@ async function openPage(url, contextOptions = {}) {
       `the page did not start within 10 s (status line: ${JSON.stringify(status)}); problems:\n  ${problems.join('\n  ') || '(none)'}\n${err.message}`,
     );
   }
-  return { context, page, problems };
+  return { context, page, problems, logs };
 }
 
 async function assertNoProblems(page, problems, when) {
@@ -235,8 +237,12 @@ const setRange = (page, selector, value) =>
 
 describe('dev server (vite)', () => {
   test('loads without errors, draws the axes, turns, pauses, keeps the canvas sharp (1x)', async () => {
-    const { context, page, problems } = await openPage(server.url, { colorScheme: 'dark' });
+    const { context, page, problems, logs } = await openPage(server.url, { colorScheme: 'dark' });
     try {
+      // Vite's dev client got its HMR WebSocket through the page's CSP.
+      for (let i = 0; i < 30 && !logs.some((l) => l.includes('[vite] connected')); i++) await sleep(100);
+      const connected = logs.some((l) => l.includes('[vite] connected'));
+      assert.ok(connected, `Vite's dev client did not report "[vite] connected" (CSP connect-src?); console:\n  ${logs.join('\n  ')}`);
       assert.equal(await page.title(), 'Quaternion Playground');
       assert.equal((await text(page, 'h1')).trim(), 'Quaternion Playground');
       assert.match(await text(page, '.subtitle'), /VGP334 Quaternions/);

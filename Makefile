@@ -1,0 +1,56 @@
+# Quaternion Playground. The two commands of the README:
+#   make serve   build everything and serve the page (prints its URL)
+#   make test    every check: fmt, clippy, the algebra suite natively and in headless Chromium,
+#                the JS API tests and the page's end-to-end test
+# Both install what is missing first (scripts/setup.sh), idempotently.
+
+SHELL := /bin/bash
+# wasm-opt from the npm package binaryen: wasm-pack uses the one it finds on PATH.
+export PATH := $(CURDIR)/web/node_modules/.bin:$(HOME)/.cargo/bin:$(PATH)
+
+HOST ?= 127.0.0.1
+PORT ?= 5173
+
+.PHONY: setup pkg build serve test lint test-native test-wasm test-js test-e2e clean
+
+setup:
+	@bash scripts/setup.sh
+
+# The WASM package the page and the JS tests import: web/pkg (release build, wasm-opt -O3).
+pkg: setup
+	@echo "build: wasm-pack build --target web --out-dir web/pkg --release"
+	@wasm-pack --quiet build --target web --out-dir web/pkg --release
+	@printf 'build: web/pkg/quaternion_playground_bg.wasm is %s bytes, %s gzipped\n' \
+		"$$(wc -c < web/pkg/quaternion_playground_bg.wasm)" "$$(gzip -9c web/pkg/quaternion_playground_bg.wasm | wc -c)"
+
+# A static build of the page in web/dist.
+build: pkg
+	@cd web && npx vite build
+
+serve: pkg
+	@echo "serve: the page is at http://$(HOST):$(PORT)/ (Ctrl-C stops the server)"
+	@cd web && npx vite --host $(HOST) --port $(PORT) --strictPort
+
+test: setup
+	@bash scripts/test.sh
+
+lint: setup
+	cargo fmt --check
+	cargo clippy --all-targets -- -D warnings
+	cargo clippy --target wasm32-unknown-unknown --all-targets -- -D warnings
+
+test-native: setup
+	cargo test
+
+test-wasm: setup
+	wasm-pack test --headless --chrome
+
+test-js: pkg
+	node --test tests/js/
+
+test-e2e: pkg
+	node --test tests/e2e/
+
+clean:
+	cargo clean
+	rm -rf web/pkg web/dist
