@@ -41,7 +41,7 @@ impl Default for Camera {
         Camera {
             yaw: 0.6,
             pitch: 0.45,
-            distance: 5.5,
+            distance: 5.9,
             fov: 0.75,
         }
     }
