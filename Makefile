@@ -6,7 +6,8 @@
 
 SHELL := /bin/bash
 # wasm-opt from the npm package binaryen: wasm-pack uses the one it finds on PATH.
-export PATH := $(CURDIR)/web/node_modules/.bin:$(HOME)/.cargo/bin:$(PATH)
+CARGO_BIN := $(if $(CARGO_HOME),$(CARGO_HOME),$(HOME)/.cargo)/bin
+export PATH := $(CURDIR)/web/node_modules/.bin:$(CARGO_BIN):$(PATH)
 
 HOST ?= 127.0.0.1
 PORT ?= 5173

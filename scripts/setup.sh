@@ -12,7 +12,7 @@ if [ -z "$WB_VERSION" ]; then
 fi
 
 say() { printf '\033[1msetup:\033[0m %s\n' "$*"; }
-export PATH="$HOME/.cargo/bin:$PATH"
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 
 if rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   say "rust target wasm32-unknown-unknown: present"

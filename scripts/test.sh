@@ -3,7 +3,7 @@
 # the same algebra suite natively and in headless Chromium, the JS API, the page.
 set -uo pipefail
 cd "$(dirname "$0")/.."
-export PATH="$PWD/web/node_modules/.bin:$HOME/.cargo/bin:$PATH"
+export PATH="$PWD/web/node_modules/.bin:${CARGO_HOME:-$HOME/.cargo}/bin:$PATH"
 
 logs=$(mktemp -d)
 failed_stages=()

@@ -6,7 +6,7 @@ import init, { SpinScene } from './pkg/quaternion_playground.js';
 const READOUT_INTERVAL_MS = 250;
 /** Longest time step the animation takes at once (s), e.g. after the tab was hidden. */
 const MAX_DT = 0.1;
-/** Camera orbit per CSS pixel dragged (radians), as the brief asks. */
+/** Camera orbit per CSS pixel dragged (radians). */
 const ORBIT_PER_PIXEL = 0.01;
 /** Camera orbit per arrow-key press (radians); Shift makes it three times larger. */
 const ORBIT_PER_KEY = 0.1;
