@@ -18,8 +18,9 @@ use crate::error::{finite, MathError};
 use crate::euler::{self, EulerOrder};
 use crate::interpolation::{self, Path};
 use crate::matrix;
+use crate::picture::Drawn;
 use crate::quaternion as quat;
-use crate::renderer;
+use crate::renderer::{self, Viewport};
 use crate::rotation;
 use crate::scene::{self, Camera, Spinner};
 
@@ -561,16 +562,66 @@ pub fn slerp_power(
         .map_err(js)
 }
 
+/// A canvas to draw on: the 2D context the page passed in and its viewport. Every scene class
+/// owns one, so several scenes can live on one page.
+struct Surface {
+    ctx: CanvasRenderingContext2d,
+    view: Viewport,
+}
+
+impl Surface {
+    fn new(
+        ctx: CanvasRenderingContext2d,
+        width: f64,
+        height: f64,
+        pixel_ratio: f64,
+    ) -> Result<Surface, JsError> {
+        scene::check_viewport(width, height, pixel_ratio).map_err(js)?;
+        Ok(Surface {
+            ctx,
+            view: Viewport {
+                width,
+                height,
+                pixel_ratio,
+                emphasis: 1.0,
+            },
+        })
+    }
+
+    fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
+        scene::check_viewport(width, height, pixel_ratio).map_err(js)?;
+        self.view = Viewport {
+            width,
+            height,
+            pixel_ratio,
+            ..self.view
+        };
+        Ok(())
+    }
+
+    fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
+        if !(emphasis.is_finite() && (0.5..=4.0).contains(&emphasis)) {
+            return Err(JsError::new(
+                "the emphasis (line and text scale) must be a number from 0.5 to 4",
+            ));
+        }
+        self.view.emphasis = emphasis;
+        Ok(())
+    }
+
+    fn paint(&self, drawn: &[Drawn]) -> Result<(), JsError> {
+        renderer::draw(&self.ctx, drawn, self.view)
+            .map_err(|e| JsError::new(&format!("drawing on the canvas failed: {e:?}")))
+    }
+}
+
 /// The minimal page's scene: a cube with labelled body axes turning about a chosen axis, drawn on
 /// the 2D context the page passes in (several scenes can share a page).
 #[wasm_bindgen]
 pub struct SpinScene {
-    ctx: CanvasRenderingContext2d,
+    surface: Surface,
     spinner: Spinner,
     camera: Camera,
-    width: f64,
-    height: f64,
-    pixel_ratio: f64,
 }
 
 #[wasm_bindgen]
@@ -583,23 +634,23 @@ impl SpinScene {
         height: f64,
         pixel_ratio: f64,
     ) -> Result<SpinScene, JsError> {
-        scene::check_viewport(width, height, pixel_ratio).map_err(js)?;
         Ok(SpinScene {
-            ctx,
+            surface: Surface::new(ctx, width, height, pixel_ratio)?,
             spinner: Spinner::default(),
             camera: Camera::default(),
-            width,
-            height,
-            pixel_ratio,
         })
     }
 
     /// Call after the canvas box changed size; the caller sets the canvas's pixel size to
     /// `width * pixelRatio` by `height * pixelRatio`. On error the old size stays.
     pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        scene::check_viewport(width, height, pixel_ratio).map_err(js)?;
-        (self.width, self.height, self.pixel_ratio) = (width, height, pixel_ratio);
-        Ok(())
+        self.surface.resize(width, height, pixel_ratio)
+    }
+
+    /// Scales line widths and text sizes (1 normally, e.g. 1.6 for a lecture hall; 0.5 to 4).
+    #[wasm_bindgen(js_name = setEmphasis)]
+    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
+        self.surface.set_emphasis(emphasis)
     }
 
     /// Sets the rotation axis (normalized). Throws for the zero axis; the old axis stays.
@@ -655,15 +706,15 @@ impl SpinScene {
 
     /// Draws the current state without advancing.
     pub fn draw(&self) -> Result<(), JsError> {
+        let v = self.surface.view;
         let drawn = scene::spinner_frame(
             self.spinner.orientation(),
             self.spinner.axis(),
             &self.camera,
-            self.width,
-            self.height,
+            v.width,
+            v.height,
         )
         .map_err(js)?;
-        renderer::draw(&self.ctx, &drawn, self.width, self.height, self.pixel_ratio)
-            .map_err(|e| JsError::new(&format!("drawing on the canvas failed: {e:?}")))
+        self.surface.paint(&drawn)
     }
 }

@@ -14,6 +14,7 @@ pub mod error;
 pub mod euler;
 pub mod interpolation;
 pub mod matrix;
+pub mod picture;
 pub mod quaternion;
 pub mod renderer;
 pub mod rotation;

@@ -8,11 +8,9 @@
 use glam::{DQuat, DVec3};
 
 use crate::error::{finite, MathError, MathResult};
+use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape};
 use crate::quaternion::{hamilton_product, rotate_vector};
 use crate::rotation::{axis_direction, elementary, rotation_axis};
-
-/// An RGB colour.
-pub type Rgb = [u8; 3];
 
 /// The colour of the x axis (red), as in every 3D tool.
 pub const X_COLOR: Rgb = [230, 57, 70];
@@ -83,38 +81,10 @@ impl Camera {
     }
 }
 
-/// One thing to draw, in screen coordinates.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Primitive {
-    /// A filled convex polygon. `facing` is false for a back face (drawn dimmed); `light` in
-    /// [0, 1] scales its colour.
-    Face {
-        points: Vec<[f64; 2]>,
-        color: Rgb,
-        light: f64,
-        facing: bool,
-    },
-    /// A straight line of `width` CSS pixels.
-    Line {
-        from: [f64; 2],
-        to: [f64; 2],
-        color: Rgb,
-        width: f64,
-    },
-    /// A text label centred at `at`.
-    Label {
-        at: [f64; 2],
-        text: &'static str,
-        color: Rgb,
-    },
-}
-
-/// A primitive with the depth it is sorted by (larger is farther).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Drawn {
-    pub depth: f64,
-    pub primitive: Primitive,
-}
+/// Opacity of a cube face that faces the camera.
+pub const FRONT_FACE_ALPHA: f64 = 0.72;
+/// Opacity of a back face: dimmed, so the hidden axes show through.
+pub const BACK_FACE_ALPHA: f64 = 0.35;
 
 /// The spinning object: a unit-quaternion orientation turning about a fixed axis.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -180,6 +150,27 @@ impl Spinner {
     }
 }
 
+/// The colour of the cube's edges.
+const EDGE_COLOR: Rgb = [235, 240, 250];
+
+/// `color` with each channel times `light` (0 black, 1 unchanged).
+pub fn shaded(color: Rgb, light: f64) -> Rgb {
+    color.map(|c| (c as f64 * light).round().clamp(0.0, 255.0) as u8)
+}
+
+/// `color` mixed with white by `amount` in [0, 1], for text that must stand out.
+pub fn lighten(color: Rgb, amount: f64) -> Rgb {
+    color.map(|c| (c as f64 + (255.0 - c as f64) * amount).round() as u8)
+}
+
+/// An axis label: bold, in a lighter tint of the axis colour, with a dark outline that keeps it
+/// readable over lines and faces.
+pub fn label(depth: f64, at: [f64; 2], text: &str, color: Rgb) -> Drawn {
+    let mut d = Drawn::text(depth, at, text, 22.0, lighten(color, 0.35), Align::Center);
+    d.paint = d.paint.with_stroke(crate::picture::BACKGROUND, 1.0, 5.0);
+    d
+}
+
 const CUBE_FACES: [([usize; 4], Rgb); 6] = [
     ([1, 3, 7, 5], [236, 110, 118]), // +x
     ([0, 4, 6, 2], [236, 110, 118]), // -x
@@ -228,14 +219,18 @@ pub fn spinner_frame(
             .map(|p| project(*p))
             .map(|p| [p.x, p.y])
             .collect();
+        // Back faces are dimmed and more transparent, so the hidden axes show through.
+        let (alpha, light) = if facing {
+            (FRONT_FACE_ALPHA, shade)
+        } else {
+            (BACK_FACE_ALPHA, 0.45 * shade)
+        };
+        let edge_alpha = if facing { 0.9 } else { 0.3 };
         drawn.push(Drawn {
             depth: camera.distance - centre.z,
-            primitive: Primitive::Face {
-                points,
-                color,
-                light: shade,
-                facing,
-            },
+            shape: Shape::Polygon { points },
+            paint: Paint::fill(shaded(color, light), alpha)
+                .with_stroke(EDGE_COLOR, edge_alpha, 1.2),
         });
     }
 
@@ -246,15 +241,13 @@ pub fn spinner_frame(
             let a = from.lerp(to, piece as f64 / pieces as f64);
             let b = from.lerp(to, (piece + 1) as f64 / pieces as f64);
             let (pa, pb) = (project(a), project(b));
-            drawn.push(Drawn {
-                depth: 0.5 * (pa.depth + pb.depth) - bias,
-                primitive: Primitive::Line {
-                    from: [pa.x, pa.y],
-                    to: [pb.x, pb.y],
-                    color,
-                    width,
-                },
-            });
+            drawn.push(Drawn::line(
+                0.5 * (pa.depth + pb.depth) - bias,
+                [pa.x, pa.y],
+                [pb.x, pb.y],
+                color,
+                width,
+            ));
         }
     };
     for (axis, color) in [
@@ -273,17 +266,10 @@ pub fn spinner_frame(
         (DVec3::Z, Z_COLOR, "z"),
     ] {
         let p = project(turn(axis * 1.95));
-        drawn.push(Drawn {
-            depth: p.depth - 5e-3,
-            primitive: Primitive::Label {
-                at: [p.x, p.y],
-                text,
-                color,
-            },
-        });
+        drawn.push(label(p.depth - 5e-3, [p.x, p.y], text, color));
     }
 
-    drawn.sort_by(|a, b| b.depth.total_cmp(&a.depth));
+    sort_far_to_near(&mut drawn);
     Ok(drawn)
 }
 

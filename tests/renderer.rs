@@ -7,6 +7,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use common::*;
 use glam::{DQuat, DVec3};
+use quaternion_playground::picture::{Drawn, Shape};
 use quaternion_playground::quaternion::IDENTITY;
 use quaternion_playground::rotation::rotation_axis;
 use quaternion_playground::scene::*;
@@ -81,6 +82,22 @@ fn positive_yaw_moves_the_camera_towards_x() {
     );
 }
 
+/// The cube's faces as (depth, facing the camera), told apart by their fill opacity.
+fn faces(drawn: &[Drawn]) -> Vec<(f64, bool)> {
+    drawn
+        .iter()
+        .filter(|d| matches!(d.shape, Shape::Polygon { .. }))
+        .map(|d| {
+            let alpha = d.paint.fill.map(|f| f.1).unwrap_or(0.0);
+            assert!(
+                alpha == FRONT_FACE_ALPHA || alpha == BACK_FACE_ALPHA,
+                "face opacity {alpha}"
+            );
+            (d.depth, alpha == FRONT_FACE_ALPHA)
+        })
+        .collect()
+}
+
 #[wasm_bindgen_test(unsupported = test)]
 fn frame_is_sorted_far_to_near_with_six_faces_and_three_labels() {
     let camera = Camera::default();
@@ -92,22 +109,16 @@ fn frame_is_sorted_far_to_near_with_six_faces_and_three_labels() {
             drawn.windows(2).all(|w| w[0].depth >= w[1].depth),
             "not sorted far to near"
         );
-        let faces: Vec<bool> = drawn
-            .iter()
-            .filter_map(|d| match d.primitive {
-                Primitive::Face { facing, .. } => Some(facing),
-                _ => None,
-            })
-            .collect();
+        let faces = faces(&drawn);
         assert_eq!(faces.len(), 6);
-        let front = faces.iter().filter(|f| **f).count();
+        let front = faces.iter().filter(|f| f.1).count();
         assert!(
             (1..=3).contains(&front),
             "a cube shows one to three faces, got {front}"
         );
         let labels = drawn
             .iter()
-            .filter(|d| matches!(d.primitive, Primitive::Label { .. }))
+            .filter(|d| matches!(d.shape, Shape::Text { .. }))
             .count();
         assert_eq!(labels, 3);
     }
@@ -121,13 +132,7 @@ fn face_towards_the_camera_is_front_and_the_opposite_is_back() {
         ..Camera::default()
     };
     let drawn = spinner_frame(IDENTITY, DVec3::Y, &camera, W, H).expect("unit");
-    let faces: Vec<(f64, bool)> = drawn
-        .iter()
-        .filter_map(|d| match d.primitive {
-            Primitive::Face { facing, .. } => Some((d.depth, facing)),
-            _ => None,
-        })
-        .collect();
+    let faces = faces(&drawn);
     // Looking straight down -z: only the +z face (nearest, depth distance - 0.8) faces us.
     let front: Vec<_> = faces.iter().filter(|f| f.1).collect();
     assert_eq!(front.len(), 1, "faces: {faces:?}");
@@ -188,7 +193,7 @@ fn bad_spinner_input_keeps_the_last_good_state() {
 mod in_the_browser {
     use super::*;
     use quaternion_playground::bindings::SpinScene;
-    use quaternion_playground::renderer::{draw, BACKGROUND};
+    use quaternion_playground::renderer::{draw, Viewport, BACKGROUND};
     use wasm_bindgen::JsCast;
     use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
@@ -236,7 +241,17 @@ mod in_the_browser {
         let camera = Camera::default();
         let drawn =
             spinner_frame(IDENTITY, DVec3::new(1.0, 1.0, 0.0), &camera, W, H).expect("unit");
-        draw(&ctx, &drawn, W, H, 1.0).expect("drawing works");
+        draw(
+            &ctx,
+            &drawn,
+            Viewport {
+                width: W,
+                height: H,
+                pixel_ratio: 1.0,
+                emphasis: 1.0,
+            },
+        )
+        .expect("drawing works");
         assert_eq!(
             pixel(&ctx, 2.0, 2.0),
             BACKGROUND,
@@ -258,7 +273,17 @@ mod in_the_browser {
         let ctx = canvas(2 * W as u32, 2 * H as u32);
         let camera = Camera::default();
         let drawn = spinner_frame(IDENTITY, DVec3::Y, &camera, W, H).expect("unit");
-        draw(&ctx, &drawn, W, H, 2.0).expect("drawing works");
+        draw(
+            &ctx,
+            &drawn,
+            Viewport {
+                width: W,
+                height: H,
+                pixel_ratio: 2.0,
+                emphasis: 1.0,
+            },
+        )
+        .expect("drawing works");
         let (x, y) = along_axis(&camera, DVec3::X, 2.0);
         assert_eq!(
             dominant(pixel(&ctx, x, y)),

@@ -1,0 +1,149 @@
+//! The drawing vocabulary shared by every scene: shapes in screen coordinates (CSS pixels, y
+//! down, as on a canvas) with a paint and a depth, which the renderer draws far to near.
+//!
+//! Scenes are pure math that produce a `Vec<Drawn>`; only [`crate::renderer`] touches the canvas.
+
+/// An RGB colour.
+pub type Rgb = [u8; 3];
+
+/// Horizontal alignment of a text around its anchor point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Align {
+    Left,
+    Center,
+    Right,
+}
+
+/// A shape in screen coordinates (CSS pixels).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    /// A closed polygon.
+    Polygon { points: Vec<[f64; 2]> },
+    /// An open polyline (two points make a line segment).
+    Polyline { points: Vec<[f64; 2]> },
+    /// A full circle.
+    Circle { center: [f64; 2], radius: f64 },
+    /// A circular arc from angle `start` to `end` (radians, measured on screen with y down, so a
+    /// positive angle turns clockwise as seen); `counterclockwise` as in canvas's `arc`.
+    Arc {
+        center: [f64; 2],
+        radius: f64,
+        start: f64,
+        end: f64,
+        counterclockwise: bool,
+    },
+    /// A text, vertically centred on `at`.
+    Text {
+        at: [f64; 2],
+        text: String,
+        size: f64,
+        align: Align,
+        bold: bool,
+    },
+}
+
+/// How a shape is filled and outlined. Alphas are in [0, 1].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Paint {
+    pub fill: Option<(Rgb, f64)>,
+    pub stroke: Option<(Rgb, f64, f64)>,
+    pub dashed: bool,
+}
+
+impl Paint {
+    /// An opaque outline of `width` pixels.
+    pub const fn stroke(color: Rgb, width: f64) -> Paint {
+        Paint {
+            fill: None,
+            stroke: Some((color, 1.0, width)),
+            dashed: false,
+        }
+    }
+
+    /// A fill with opacity `alpha`.
+    pub const fn fill(color: Rgb, alpha: f64) -> Paint {
+        Paint {
+            fill: Some((color, alpha)),
+            stroke: None,
+            dashed: false,
+        }
+    }
+
+    /// The same paint with a dashed outline.
+    pub const fn dashed(self) -> Paint {
+        Paint {
+            dashed: true,
+            ..self
+        }
+    }
+
+    /// The same paint with an outline added.
+    pub const fn with_stroke(self, color: Rgb, alpha: f64, width: f64) -> Paint {
+        Paint {
+            stroke: Some((color, alpha, width)),
+            ..self
+        }
+    }
+}
+
+/// A shape with its paint and the depth it is sorted by (larger is farther; 2D scenes use the
+/// depth as a layer number, drawn from the largest down).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drawn {
+    pub depth: f64,
+    pub shape: Shape,
+    pub paint: Paint,
+}
+
+impl Drawn {
+    /// A straight line.
+    pub fn line(depth: f64, from: [f64; 2], to: [f64; 2], color: Rgb, width: f64) -> Drawn {
+        Drawn {
+            depth,
+            shape: Shape::Polyline {
+                points: vec![from, to],
+            },
+            paint: Paint::stroke(color, width),
+        }
+    }
+
+    /// A text label.
+    pub fn text(
+        depth: f64,
+        at: [f64; 2],
+        text: impl Into<String>,
+        size: f64,
+        color: Rgb,
+        align: Align,
+    ) -> Drawn {
+        Drawn {
+            depth,
+            shape: Shape::Text {
+                at,
+                text: text.into(),
+                size,
+                align,
+                bold: true,
+            },
+            paint: Paint::fill(color, 1.0),
+        }
+    }
+
+    /// A filled dot.
+    pub fn dot(depth: f64, center: [f64; 2], radius: f64, color: Rgb) -> Drawn {
+        Drawn {
+            depth,
+            shape: Shape::Circle { center, radius },
+            paint: Paint::fill(color, 1.0),
+        }
+    }
+}
+
+/// Sorts far to near (largest depth first), the painter's algorithm. Equal depths keep their
+/// order of creation.
+pub fn sort_far_to_near(drawn: &mut [Drawn]) {
+    drawn.sort_by(|a, b| b.depth.total_cmp(&a.depth));
+}
+
+/// The background colour of every scene (the canvas is dark in both page themes).
+pub const BACKGROUND: Rgb = [18, 22, 33];
