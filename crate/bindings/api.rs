@@ -1,50 +1,39 @@
-//! The JavaScript API: the only module with `#[wasm_bindgen]`.
-//!
-//! Every export returns `Result<_, JsError>` where its input can be wrong, so bad input becomes
-//! a thrown JS `Error` with a message a student can act on, never a panic (which would kill the
-//! module for the whole page). No method consumes its arguments: they are taken by reference,
-//! so a JS object stays usable after it is passed.
-//!
-//! Conventions: radians; components in (w, x, y, z) order; matrices as 16 numbers row by row,
-//! exactly as the lecture prints them (column vectors, `v' = M v`); right-handed.
+//! The algebra of the lecture for JavaScript: `Complex`, `Quaternion`, `Matrix4` and the
+//! interpolation functions, plus the small conversions every scene class shares.
 
 use glam::{DMat4, DQuat, DVec3};
 use js_sys::Array;
 use wasm_bindgen::prelude::*;
-use web_sys::CanvasRenderingContext2d;
 
 use crate::complex;
 use crate::error::{finite, MathError};
 use crate::euler::{self, EulerOrder};
 use crate::interpolation::{self, Path};
 use crate::matrix;
-use crate::picture::Drawn;
 use crate::quaternion as quat;
-use crate::renderer::{self, Viewport};
 use crate::rotation;
-use crate::scene::{self, Camera, Spinner};
 
-fn js(error: MathError) -> JsError {
+pub(crate) fn js(error: MathError) -> JsError {
     JsError::new(&error.to_string())
 }
 
-fn array(values: &[f64]) -> Array {
+pub(crate) fn array(values: &[f64]) -> Array {
     values.iter().map(|v| JsValue::from_f64(*v)).collect()
 }
 
-fn finite_all(what: &str, names: &[&str], values: &[f64]) -> Result<(), JsError> {
+pub(crate) fn finite_all(what: &str, names: &[&str], values: &[f64]) -> Result<(), JsError> {
     for (name, value) in names.iter().zip(values) {
         finite(&format!("{what} {name}"), *value).map_err(js)?;
     }
     Ok(())
 }
 
-fn vector(what: &str, x: f64, y: f64, z: f64) -> Result<DVec3, JsError> {
+pub(crate) fn vector(what: &str, x: f64, y: f64, z: f64) -> Result<DVec3, JsError> {
     finite_all(what, &["x", "y", "z"], &[x, y, z])?;
     Ok(DVec3::new(x, y, z))
 }
 
-fn tolerance(eps: Option<f64>) -> Result<f64, JsError> {
+pub(crate) fn tolerance(eps: Option<f64>) -> Result<f64, JsError> {
     let eps = eps.unwrap_or(quat::DEFAULT_EPS);
     if !eps.is_finite() || eps < 0.0 {
         return Err(JsError::new(
@@ -54,7 +43,7 @@ fn tolerance(eps: Option<f64>) -> Result<f64, JsError> {
     Ok(eps)
 }
 
-fn path(shortest: Option<bool>) -> Path {
+pub(crate) fn path(shortest: Option<bool>) -> Path {
     if shortest.unwrap_or(true) {
         Path::Shortest
     } else {
@@ -73,7 +62,7 @@ fn signed(value: f64, unit: &str) -> String {
 
 const OVERFLOW: &str = "the result is not a finite number: a component overflowed to Infinity (the inputs are too large)";
 
-fn finite_quaternion(q: DQuat) -> Result<Quaternion, JsError> {
+pub(crate) fn finite_quaternion(q: DQuat) -> Result<Quaternion, JsError> {
     if quat::components(q).iter().all(|c| c.is_finite()) {
         Ok(Quaternion(q))
     } else {
@@ -90,7 +79,7 @@ fn finite_complex(z: complex::Complex) -> Result<Complex, JsError> {
 }
 
 /// A matrix index given from JS: an integer from 0 to 3.
-fn index(what: &str, value: f64) -> Result<usize, JsError> {
+pub(crate) fn index(what: &str, value: f64) -> Result<usize, JsError> {
     if value.fract() == 0.0 && (0.0..=3.0).contains(&value) {
         Ok(value as usize)
     } else {
@@ -103,7 +92,7 @@ fn index(what: &str, value: f64) -> Result<usize, JsError> {
 /// A complex number `re + im i`. Immutable: every operation returns a new `Complex`.
 #[wasm_bindgen]
 #[derive(Clone, Copy)]
-pub struct Complex(complex::Complex);
+pub struct Complex(pub(crate) complex::Complex);
 
 #[wasm_bindgen]
 impl Complex {
@@ -183,7 +172,7 @@ impl Complex {
 /// Immutable: every operation returns a new `Quaternion`.
 #[wasm_bindgen]
 #[derive(Clone, Copy)]
-pub struct Quaternion(DQuat);
+pub struct Quaternion(pub(crate) DQuat);
 
 impl Quaternion {
     /// The glam value, for Rust callers.
@@ -425,7 +414,7 @@ impl Quaternion {
 /// A 4x4 matrix for column vectors (`v' = M v`), passed as 16 numbers row by row.
 #[wasm_bindgen]
 #[derive(Clone, Copy)]
-pub struct Matrix4(DMat4);
+pub struct Matrix4(pub(crate) DMat4);
 
 #[wasm_bindgen]
 impl Matrix4 {
@@ -560,161 +549,4 @@ pub fn slerp_power(
     interpolation::slerp_power(q0.0, q1.0, t, path(shortest))
         .map(Quaternion)
         .map_err(js)
-}
-
-/// A canvas to draw on: the 2D context the page passed in and its viewport. Every scene class
-/// owns one, so several scenes can live on one page.
-struct Surface {
-    ctx: CanvasRenderingContext2d,
-    view: Viewport,
-}
-
-impl Surface {
-    fn new(
-        ctx: CanvasRenderingContext2d,
-        width: f64,
-        height: f64,
-        pixel_ratio: f64,
-    ) -> Result<Surface, JsError> {
-        scene::check_viewport(width, height, pixel_ratio).map_err(js)?;
-        Ok(Surface {
-            ctx,
-            view: Viewport {
-                width,
-                height,
-                pixel_ratio,
-                emphasis: 1.0,
-            },
-        })
-    }
-
-    fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        scene::check_viewport(width, height, pixel_ratio).map_err(js)?;
-        self.view = Viewport {
-            width,
-            height,
-            pixel_ratio,
-            ..self.view
-        };
-        Ok(())
-    }
-
-    fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
-        if !(emphasis.is_finite() && (0.5..=4.0).contains(&emphasis)) {
-            return Err(JsError::new(
-                "the emphasis (line and text scale) must be a number from 0.5 to 4",
-            ));
-        }
-        self.view.emphasis = emphasis;
-        Ok(())
-    }
-
-    fn paint(&self, drawn: &[Drawn]) -> Result<(), JsError> {
-        renderer::draw(&self.ctx, drawn, self.view)
-            .map_err(|e| JsError::new(&format!("drawing on the canvas failed: {e:?}")))
-    }
-}
-
-/// The minimal page's scene: a cube with labelled body axes turning about a chosen axis, drawn on
-/// the 2D context the page passes in (several scenes can share a page).
-#[wasm_bindgen]
-pub struct SpinScene {
-    surface: Surface,
-    spinner: Spinner,
-    camera: Camera,
-}
-
-#[wasm_bindgen]
-impl SpinScene {
-    /// `new SpinScene(ctx, width, height, pixelRatio)`: `width` and `height` in CSS pixels.
-    #[wasm_bindgen(constructor)]
-    pub fn new(
-        ctx: CanvasRenderingContext2d,
-        width: f64,
-        height: f64,
-        pixel_ratio: f64,
-    ) -> Result<SpinScene, JsError> {
-        Ok(SpinScene {
-            surface: Surface::new(ctx, width, height, pixel_ratio)?,
-            spinner: Spinner::default(),
-            camera: Camera::default(),
-        })
-    }
-
-    /// Call after the canvas box changed size; the caller sets the canvas's pixel size to
-    /// `width * pixelRatio` by `height * pixelRatio`. On error the old size stays.
-    pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        self.surface.resize(width, height, pixel_ratio)
-    }
-
-    /// Scales line widths and text sizes (1 normally, e.g. 1.6 for a lecture hall; 0.5 to 4).
-    #[wasm_bindgen(js_name = setEmphasis)]
-    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
-        self.surface.set_emphasis(emphasis)
-    }
-
-    /// Sets the rotation axis (normalized). Throws for the zero axis; the old axis stays.
-    #[wasm_bindgen(js_name = setAxis)]
-    pub fn set_axis(&mut self, x: f64, y: f64, z: f64) -> Result<(), JsError> {
-        self.spinner
-            .set_axis(vector("the axis", x, y, z)?)
-            .map_err(js)
-    }
-
-    /// Sets the angular speed in radians per second (negative turns the other way).
-    #[wasm_bindgen(js_name = setSpeed)]
-    pub fn set_speed(&mut self, radians_per_second: f64) -> Result<(), JsError> {
-        self.spinner.set_speed(radians_per_second).map_err(js)
-    }
-
-    /// Sets the angle turned, in radians.
-    #[wasm_bindgen(js_name = setAngle)]
-    pub fn set_angle(&mut self, angle: f64) -> Result<(), JsError> {
-        self.spinner.set_angle(angle).map_err(js)
-    }
-
-    /// The angle turned so far, radians in [0, 2 pi).
-    #[wasm_bindgen(getter)]
-    pub fn angle(&self) -> f64 {
-        self.spinner.angle()
-    }
-
-    /// Orbits the camera by `d_yaw` and `d_pitch` radians (pitch kept within +-1.5).
-    pub fn orbit(&mut self, d_yaw: f64, d_pitch: f64) -> Result<(), JsError> {
-        finite_all("the orbit", &["yaw", "pitch"], &[d_yaw, d_pitch])?;
-        self.camera.yaw = (self.camera.yaw + d_yaw).rem_euclid(std::f64::consts::TAU);
-        self.camera.pitch = (self.camera.pitch + d_pitch).clamp(-1.5, 1.5);
-        Ok(())
-    }
-
-    /// Puts the camera back where it started.
-    #[wasm_bindgen(js_name = resetCamera)]
-    pub fn reset_camera(&mut self) {
-        self.camera = Camera::default();
-    }
-
-    /// The current orientation, `rotationAxis(axis, angle)`.
-    pub fn orientation(&self) -> Quaternion {
-        Quaternion(self.spinner.orientation())
-    }
-
-    /// Advances by `dt` seconds and draws one frame.
-    pub fn frame(&mut self, dt: f64) -> Result<(), JsError> {
-        self.spinner.advance(dt).map_err(js)?;
-        self.draw()
-    }
-
-    /// Draws the current state without advancing.
-    pub fn draw(&self) -> Result<(), JsError> {
-        let v = self.surface.view;
-        let drawn = scene::spinner_frame(
-            self.spinner.orientation(),
-            self.spinner.axis(),
-            &self.camera,
-            v.width,
-            v.height,
-        )
-        .map_err(js)?;
-        self.surface.paint(&drawn)
-    }
 }

@@ -1,0 +1,23 @@
+//! The JavaScript API: the only module with `#[wasm_bindgen]`.
+//!
+//! - [`api`]: the algebra of the lecture (`Complex`, `Quaternion`, `Matrix4`, the
+//!   interpolation functions).
+//! - One module per scene class, each drawing on a [`surface::Surface`] (the 2D context the page
+//!   passes in, so several scenes can live on one page).
+//!
+//! Every export returns `Result<_, JsError>` where its input can be wrong, so bad input becomes
+//! a thrown JS `Error` with a message a student can act on, never a panic (which would kill the
+//! module for the whole page). No method consumes its arguments: they are taken by reference,
+//! so a JS object stays usable after it is passed.
+//!
+//! Conventions: radians; components in (w, x, y, z) order; matrices as 16 numbers row by row,
+//! exactly as the lecture prints them (column vectors, `v' = M v`); right-handed.
+
+mod api;
+pub mod spin;
+pub mod surface;
+
+pub use api::*;
+#[allow(unused_imports)]
+pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, vector};
+pub use spin::SpinScene;

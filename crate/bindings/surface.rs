@@ -1,0 +1,62 @@
+//! The canvas a scene draws on, shared by every scene class.
+
+use wasm_bindgen::JsError;
+use web_sys::CanvasRenderingContext2d;
+
+use super::js;
+use crate::picture::Drawn;
+use crate::renderer::{self, Viewport};
+use crate::scene;
+
+/// A canvas to draw on: the 2D context the page passed in and its viewport. Every scene class
+/// owns one, so several scenes can live on one page.
+pub struct Surface {
+    pub ctx: CanvasRenderingContext2d,
+    pub view: Viewport,
+}
+
+impl Surface {
+    pub fn new(
+        ctx: CanvasRenderingContext2d,
+        width: f64,
+        height: f64,
+        pixel_ratio: f64,
+    ) -> Result<Surface, JsError> {
+        scene::check_viewport(width, height, pixel_ratio).map_err(js)?;
+        Ok(Surface {
+            ctx,
+            view: Viewport {
+                width,
+                height,
+                pixel_ratio,
+                emphasis: 1.0,
+            },
+        })
+    }
+
+    pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
+        scene::check_viewport(width, height, pixel_ratio).map_err(js)?;
+        self.view = Viewport {
+            width,
+            height,
+            pixel_ratio,
+            ..self.view
+        };
+        Ok(())
+    }
+
+    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
+        if !(emphasis.is_finite() && (0.5..=4.0).contains(&emphasis)) {
+            return Err(JsError::new(
+                "the emphasis (line and text scale) must be a number from 0.5 to 4",
+            ));
+        }
+        self.view.emphasis = emphasis;
+        Ok(())
+    }
+
+    pub fn paint(&self, drawn: &[Drawn]) -> Result<(), JsError> {
+        renderer::draw(&self.ctx, drawn, self.view)
+            .map_err(|e| JsError::new(&format!("drawing on the canvas failed: {e:?}")))
+    }
+}

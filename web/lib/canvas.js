@@ -1,0 +1,143 @@
+// A canvas that fills its box, with one backing pixel per device pixel, and an animation loop.
+import { errorText } from './dom.js';
+
+/**
+ * Keeps `canvas` (inside `box`) sized to its box times devicePixelRatio and calls
+ * `onResize(cssWidth, cssHeight, pixelRatio)` after each change. Returns `{ size, destroy }`.
+ */
+export function fitCanvas(box, canvas, onResize) {
+  const size = { width: 1, height: 1, pixelRatio: 1 };
+  let query = null;
+  function apply(width, height) {
+    const pixelRatio = window.devicePixelRatio || 1;
+    if (!(width > 0 && height > 0)) return; // hidden or collapsed: keep the old size
+    Object.assign(size, { width, height, pixelRatio });
+    const w = Math.max(1, Math.round(width * pixelRatio));
+    const h = Math.max(1, Math.round(height * pixelRatio));
+    // Assigning width/height clears the canvas even when unchanged, so only when needed.
+    if (canvas.width !== w) canvas.width = w;
+    if (canvas.height !== h) canvas.height = h;
+    onResize(width, height, pixelRatio);
+  }
+  const observer = new ResizeObserver((entries) => {
+    const entry = entries[entries.length - 1];
+    const content = entry.contentBoxSize?.[0];
+    apply(content ? content.inlineSize : entry.contentRect.width, content ? content.blockSize : entry.contentRect.height);
+  });
+  observer.observe(box);
+  const onRatio = () => {
+    const rect = canvas.getBoundingClientRect();
+    apply(rect.width, rect.height);
+    watchRatio();
+  };
+  function watchRatio() {
+    query = window.matchMedia(`(resolution: ${window.devicePixelRatio}dppx)`);
+    query.addEventListener('change', onRatio, { once: true });
+  }
+  watchRatio();
+  const rect = canvas.getBoundingClientRect();
+  Object.assign(size, { width: Math.max(1, rect.width), height: Math.max(1, rect.height), pixelRatio: window.devicePixelRatio || 1 });
+  canvas.width = Math.max(1, Math.round(size.width * size.pixelRatio));
+  canvas.height = Math.max(1, Math.round(size.height * size.pixelRatio));
+  return {
+    size,
+    destroy() {
+      observer.disconnect();
+      query?.removeEventListener('change', onRatio);
+    },
+  };
+}
+
+/**
+ * An animation loop: `step(dt)` once per frame while playing (dt in seconds, at most 0.1).
+ * Starts paused when the user prefers reduced motion. `onError(message)` stops the loop.
+ */
+export function animationLoop(step, { onError = () => {}, autoplay = true, onChange = () => {} } = {}) {
+  const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)');
+  let playing = false;
+  let rafId = 0;
+  let last = null;
+  function tick(time) {
+    rafId = 0;
+    if (!playing) return;
+    const dt = last === null ? 0 : Math.min(Math.max((time - last) / 1000, 0), 0.1);
+    last = time;
+    try {
+      step(dt);
+    } catch (err) {
+      loop.pause();
+      onError(`The animation stopped: ${errorText(err)}`);
+      return;
+    }
+    rafId = requestAnimationFrame(tick);
+  }
+  const onMotion = (e) => e.matches && loop.pause();
+  reducedMotion.addEventListener('change', onMotion);
+  const loop = {
+    get playing() {
+      return playing;
+    },
+    play() {
+      if (playing) return;
+      playing = true;
+      last = null;
+      rafId = requestAnimationFrame(tick);
+      onChange(true);
+    },
+    pause() {
+      if (!playing) return;
+      playing = false;
+      if (rafId) cancelAnimationFrame(rafId);
+      rafId = 0;
+      onChange(false);
+    },
+    toggle() {
+      if (playing) loop.pause();
+      else loop.play();
+    },
+    destroy() {
+      loop.pause();
+      reducedMotion.removeEventListener('change', onMotion);
+    },
+  };
+  if (autoplay && !reducedMotion.matches) loop.play();
+  return loop;
+}
+
+/** Pointer drags on `element`: `onDrag(dx, dy, event)` in CSS pixels; returns a remover. */
+export function onDrag(element, onDragMove, { onStart = () => {}, onEnd = () => {} } = {}) {
+  let drag = null;
+  const down = (e) => {
+    if (e.pointerType === 'mouse' && e.button !== 0) return;
+    drag = { id: e.pointerId, x: e.clientX, y: e.clientY };
+    element.setPointerCapture(e.pointerId);
+    element.classList.add('dragging');
+    onStart(e);
+  };
+  const move = (e) => {
+    if (!drag || e.pointerId !== drag.id) return;
+    const dx = e.clientX - drag.x;
+    const dy = e.clientY - drag.y;
+    drag.x = e.clientX;
+    drag.y = e.clientY;
+    if (dx !== 0 || dy !== 0) onDragMove(dx, dy, e);
+  };
+  const up = (e) => {
+    if (!drag || e.pointerId !== drag.id) return;
+    drag = null;
+    element.classList.remove('dragging');
+    onEnd(e);
+  };
+  element.addEventListener('pointerdown', down);
+  element.addEventListener('pointermove', move);
+  element.addEventListener('pointerup', up);
+  element.addEventListener('pointercancel', up);
+  element.addEventListener('lostpointercapture', up);
+  return () => {
+    element.removeEventListener('pointerdown', down);
+    element.removeEventListener('pointermove', move);
+    element.removeEventListener('pointerup', up);
+    element.removeEventListener('pointercancel', up);
+    element.removeEventListener('lostpointercapture', up);
+  };
+}

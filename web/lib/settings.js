@@ -1,0 +1,68 @@
+// The playground-wide settings: chosen in the Conventions scene (and the header), applied to
+// every scene's readouts. Kept in memory and, where allowed, in localStorage.
+
+const DEFAULTS = Object.freeze({
+  order: 'wxyz', // or 'xyzw': how quaternion components are listed in readouts
+  angleUnit: 'rad', // or 'deg': how angles are shown and typed
+  digits: 4, // decimals in readouts
+  lecture: false, // lecture-hall mode: large text and thick lines
+});
+
+const VALID = {
+  order: (v) => v === 'wxyz' || v === 'xyzw',
+  angleUnit: (v) => v === 'rad' || v === 'deg',
+  digits: (v) => Number.isInteger(v) && v >= 0 && v <= 10,
+  lecture: (v) => typeof v === 'boolean',
+};
+
+const KEY = 'quaternion-playground.settings.v1';
+
+function load() {
+  const state = { ...DEFAULTS };
+  try {
+    const saved = JSON.parse(globalThis.localStorage?.getItem(KEY) ?? 'null');
+    if (saved && typeof saved === 'object') {
+      for (const name of Object.keys(DEFAULTS)) {
+        if (Object.hasOwn(saved, name) && VALID[name](saved[name])) state[name] = saved[name];
+      }
+    }
+  } catch {
+    // storage blocked (e.g. a sandboxed frame) or damaged: the defaults serve
+  }
+  return state;
+}
+
+let state = load();
+const listeners = new Set();
+
+export const settings = {
+  /** The current settings (a frozen copy). */
+  get: () => Object.freeze({ ...state }),
+  /** Changes some settings; unknown names and invalid values are ignored. */
+  set(changes) {
+    const next = { ...state };
+    for (const [name, value] of Object.entries(changes)) {
+      if (Object.hasOwn(DEFAULTS, name) && VALID[name](value)) next[name] = value;
+    }
+    if (Object.keys(DEFAULTS).every((n) => next[n] === state[n])) return;
+    state = next;
+    try {
+      globalThis.localStorage?.setItem(KEY, JSON.stringify(state));
+    } catch {
+      // not persisted; still applied
+    }
+    for (const listener of listeners) listener(settings.get());
+  },
+  /** Calls `listener(settings)` after every change; returns the function that unsubscribes. */
+  subscribe(listener) {
+    listeners.add(listener);
+    return () => listeners.delete(listener);
+  },
+  reset() {
+    settings.set({ ...DEFAULTS });
+  },
+  DEFAULTS,
+};
+
+/** The line and text scale of the canvas renderers for the current mode. */
+export const emphasis = (s = settings.get()) => (s.lecture ? 1.7 : 1);
