@@ -19,5 +19,6 @@ pub mod quaternion;
 pub mod renderer;
 pub mod rotation;
 pub mod scene;
+pub mod scenes;
 
 pub use error::{MathError, MathResult};
