@@ -26,18 +26,24 @@ after(async () => {
   await suite?.stop();
 });
 
-/** Runs `frames` frames of the mounted scene in the page; returns per-frame times in ms. */
-async function timeFrames(page, frames) {
-  return page.evaluate((frames) => {
-    const instance = window.__qp.instance;
-    const times = [];
-    for (let i = 0; i < frames; i++) {
-      const t0 = performance.now();
-      instance.frame();
-      times.push(performance.now() - t0);
-    }
-    return times;
-  }, frames);
+/**
+ * Runs `batches` batches of `perBatch` frames (update + draw) of the mounted scene; returns the
+ * mean time of a frame in each batch, in ms. Batches, because the page's clock ticks in 0.1 ms.
+ */
+async function timeFrames(page, batches, perBatch = 50) {
+  return page.evaluate(
+    ({ batches, perBatch }) => {
+      const instance = window.__qp.instance;
+      const times = [];
+      for (let b = 0; b < batches; b++) {
+        const t0 = performance.now();
+        for (let i = 0; i < perBatch; i++) instance.frame();
+        times.push((performance.now() - t0) / perBatch);
+      }
+      return times;
+    },
+    { batches, perBatch },
+  );
 }
 
 const percentile = (values, p) => {
@@ -63,9 +69,9 @@ describe('every scene', () => {
         assert.equal(stats.width, Math.round(stats.cssWidth * stats.dpr), `${id}: canvas backing width`);
         const file = await screenshot(page, id);
         // Warm up past the JIT's tiering, then time frames (update + draw) of this scene.
-        await timeFrames(page, 300);
+        await timeFrames(page, 6);
         const before = await page.evaluate(() => window.__qp.memoryBytes());
-        const times = await timeFrames(page, 3000);
+        const times = await timeFrames(page, 60); // 3000 frames
         const afterBytes = await page.evaluate(() => window.__qp.memoryBytes());
         assert.equal(afterBytes, before, `${id}: WASM memory grew from ${before} to ${afterBytes} bytes over 3000 frames`);
         report[id] = { median_ms: percentile(times, 0.5), p95_ms: percentile(times, 0.95), screenshot: path.relative(repoDir, file) };
