@@ -13,10 +13,12 @@
 //! Conventions: radians; components in (w, x, y, z) order; matrices as 16 numbers row by row,
 //! exactly as the lecture prints them (column vectors, `v' = M v`); right-handed.
 
+pub mod algebra;
 mod api;
 pub mod spin;
 pub mod surface;
 
+pub use algebra::AlgebraScene;
 pub use api::*;
 #[allow(unused_imports)]
 pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, vector};

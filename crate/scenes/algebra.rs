@@ -1,0 +1,636 @@
+//! Scene 2, quaternion algebra: two quaternions `p` and `q`, and everything the lecture does with
+//! them. The sum `p + q`, the Hamilton products `pq` and `qp` (and where they differ), the matrix
+//! `P` with `pq = P q`, the conjugate, norm and inverse of `q`, the basis table `ij = k`,
+//! `ji = -k`, and real numbers and vectors as quaternions. The picture is a bar chart of the
+//! four components of `p`, `q`, `pq` and `qp`.
+//!
+//! Every number comes from [`crate::quaternion`]; this module only holds the state, checks the
+//! input (bad input keeps the last good state) and lays out the chart.
+
+use glam::{DQuat, DVec3};
+
+use crate::error::{finite, MathError, MathResult};
+use crate::matrix;
+use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape};
+use crate::quaternion::{
+    self as quat, add, components, conjugate, from_scalar, from_vector, hamilton_product,
+    quaternion, vector_part,
+};
+use crate::rotation::rotation_axis;
+use crate::scene::{lighten, X_COLOR, Y_COLOR, Z_COLOR};
+
+/// Which of the two quaternions an edit is for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Factor {
+    /// The left factor `p = (s, v)`.
+    P,
+    /// The right factor `q = (s', v')`.
+    Q,
+}
+
+impl Factor {
+    /// `"p"` or `"q"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Factor::P => "p",
+            Factor::Q => "q",
+        }
+    }
+
+    /// `"p"` or `"q"` (any case) to a factor.
+    pub fn parse(name: &str) -> Option<Factor> {
+        match name.trim().to_ascii_lowercase().as_str() {
+            "p" => Some(Factor::P),
+            "q" => Some(Factor::Q),
+            _ => None,
+        }
+    }
+}
+
+/// The names of the components in the lecture's order (w, x, y, z).
+pub const COMPONENT_NAMES: [&str; 4] = ["w", "x", "y", "z"];
+
+/// The names of the basis quaternions `1, i, j, k`, in that order.
+pub const BASIS_NAMES: [&str; 4] = ["1", "i", "j", "k"];
+
+/// The basis quaternion `1, i, j, k` with the index 0, 1, 2 or 3 (`None` for another index).
+pub fn basis(index: usize) -> Option<DQuat> {
+    match index {
+        0 => Some(quat::IDENTITY),
+        1 => Some(quat::I),
+        2 => Some(quat::J),
+        3 => Some(quat::K),
+        _ => None,
+    }
+}
+
+/// The name of `q` when it is `+-1, +-i, +-j` or `+-k` exactly (e.g. `"-k"`), else `None`.
+pub fn basis_name(q: DQuat) -> Option<String> {
+    for (index, name) in BASIS_NAMES.iter().enumerate() {
+        let b = basis(index)?;
+        if q == b {
+            return Some((*name).to_string());
+        }
+        if q == quat::neg(b) {
+            return Some(format!("-{name}"));
+        }
+    }
+    None
+}
+
+/// The product of two basis quaternions by name, from the Hamilton product: `("i", "j")` gives
+/// `"k"`, `("j", "i")` gives `"-k"`, `("i", "i")` gives `"-1"`. `None` for an index above 3.
+pub fn basis_product(a: usize, b: usize) -> Option<String> {
+    basis_name(hamilton_product(basis(a)?, basis(b)?))
+}
+
+/// How the components are listed in the chart: the lecture's (w, x, y, z), or glam's and many
+/// engines' (x, y, z, w).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ComponentOrder {
+    #[default]
+    Wxyz,
+    Xyzw,
+}
+
+impl ComponentOrder {
+    /// `"wxyz"` or `"xyzw"` to an order.
+    pub fn parse(name: &str) -> Option<ComponentOrder> {
+        match name.trim().to_ascii_lowercase().as_str() {
+            "wxyz" => Some(ComponentOrder::Wxyz),
+            "xyzw" => Some(ComponentOrder::Xyzw),
+            _ => None,
+        }
+    }
+
+    /// The component indices (0 = w, 1 = x, 2 = y, 3 = z) in display order.
+    pub fn indices(self) -> [usize; 4] {
+        match self {
+            ComponentOrder::Wxyz => [0, 1, 2, 3],
+            ComponentOrder::Xyzw => [1, 2, 3, 0],
+        }
+    }
+}
+
+/// The classic cases of the scene, one button each.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Preset {
+    /// `p = i`, `q = j`: `ij = k`.
+    IjIsK,
+    /// `p = j`, `q = i`: `ji = -k`.
+    JiIsMinusK,
+    /// `q = p`: a quaternion commutes with itself, so `pq = qp`.
+    Commute,
+    /// The worked example `(1, 2, 3, 4)(5, 6, 7, 8) = (-60, 12, 30, 24)`, `qp = (-60, 20, 14, 32)`.
+    WorkedExample,
+    /// `q` to `-q`: every product changes sign (the same rotation, a different quaternion).
+    NegateQ,
+    /// `q = 0`: it has no inverse; everything else still works.
+    ZeroQ,
+    /// `p = q` = 90 degrees about x: `pq = i`, the rotation by 180 degrees about x.
+    QuarterTurnsAboutX,
+    /// Back to the starting `p` and `q`.
+    Reset,
+}
+
+impl Preset {
+    /// Every preset, in the order of the buttons.
+    pub const ALL: [Preset; 8] = [
+        Preset::IjIsK,
+        Preset::JiIsMinusK,
+        Preset::Commute,
+        Preset::WorkedExample,
+        Preset::NegateQ,
+        Preset::ZeroQ,
+        Preset::QuarterTurnsAboutX,
+        Preset::Reset,
+    ];
+
+    /// The name JavaScript passes: `"ij"`, `"ji"`, `"commute"`, `"worked-example"`,
+    /// `"negate-q"`, `"zero-q"`, `"quarter-turns-x"`, `"reset"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Preset::IjIsK => "ij",
+            Preset::JiIsMinusK => "ji",
+            Preset::Commute => "commute",
+            Preset::WorkedExample => "worked-example",
+            Preset::NegateQ => "negate-q",
+            Preset::ZeroQ => "zero-q",
+            Preset::QuarterTurnsAboutX => "quarter-turns-x",
+            Preset::Reset => "reset",
+        }
+    }
+
+    /// A name of [`Preset::name`] to the preset.
+    pub fn parse(name: &str) -> Option<Preset> {
+        Preset::ALL.into_iter().find(|p| p.name() == name.trim())
+    }
+}
+
+/// The starting left factor `p = (1, 1, 2, 0)`.
+pub const START_P: DQuat = quaternion(1.0, 1.0, 2.0, 0.0);
+/// The starting right factor `q = (2, 0, 1, 1)`.
+pub const START_Q: DQuat = quaternion(2.0, 0.0, 1.0, 1.0);
+
+/// The scene's state: the two quaternions and the component order of the chart.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Algebra {
+    p: DQuat,
+    q: DQuat,
+    order: ComponentOrder,
+}
+
+impl Default for Algebra {
+    fn default() -> Algebra {
+        Algebra {
+            p: START_P,
+            q: START_Q,
+            order: ComponentOrder::Wxyz,
+        }
+    }
+}
+
+/// `Err` when a result overflowed: every readout must be a finite number.
+fn all_finite(values: &[f64]) -> MathResult<()> {
+    if values.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(MathError::NotFinite {
+            what: "every component of p + q, pq and qp (these components are too large)"
+                .to_string(),
+        })
+    }
+}
+
+impl Algebra {
+    /// The left factor `p`.
+    pub fn p(&self) -> DQuat {
+        self.p
+    }
+
+    /// The right factor `q`.
+    pub fn q(&self) -> DQuat {
+        self.q
+    }
+
+    /// The factor `which`.
+    pub fn get(&self, which: Factor) -> DQuat {
+        match which {
+            Factor::P => self.p,
+            Factor::Q => self.q,
+        }
+    }
+
+    /// The chart's component order.
+    pub fn order(&self) -> ComponentOrder {
+        self.order
+    }
+
+    /// Sets the chart's component order.
+    pub fn set_order(&mut self, order: ComponentOrder) {
+        self.order = order;
+    }
+
+    /// Sets both factors at once. Errors (the state stays as it was): a NaN or infinite
+    /// component, named like `"q.x"`, or components so large that a product overflows.
+    pub fn set_both(&mut self, p: DQuat, q: DQuat) -> MathResult<()> {
+        quat::check_finite("p", p)?;
+        quat::check_finite("q", q)?;
+        let next = Algebra { p, q, ..*self };
+        let mut values = Vec::with_capacity(16);
+        for r in [next.sum(), next.pq(), next.qp()] {
+            values.extend(components(r));
+        }
+        all_finite(&values)?;
+        *self = next;
+        Ok(())
+    }
+
+    /// Sets the factor `which` to `value`. Errors as [`Algebra::set_both`]; the state stays.
+    pub fn set(&mut self, which: Factor, value: DQuat) -> MathResult<()> {
+        match which {
+            Factor::P => self.set_both(value, self.q),
+            Factor::Q => self.set_both(self.p, value),
+        }
+    }
+
+    /// Sets component `index` (0 = w, 1 = x, 2 = y, 3 = z) of the factor `which` to `value`.
+    /// Errors: a component index above 3 ([`MathError::IndexOutOfRange`]), a NaN or infinite
+    /// value, or an overflowing product; the state stays as it was.
+    pub fn set_component(&mut self, which: Factor, index: usize, value: f64) -> MathResult<()> {
+        if index > 3 {
+            return Err(MathError::IndexOutOfRange { row: 0, col: index });
+        }
+        let name = format!("{}.{}", which.name(), COMPONENT_NAMES[index]);
+        let mut parts = components(self.get(which));
+        parts[index] = finite(&name, value)?;
+        let [w, x, y, z] = parts;
+        self.set(which, quaternion(w, x, y, z))
+    }
+
+    /// `p` = basis `a`, `q` = basis `b` (indices 0..=3 for `1, i, j, k`); the clickable table.
+    /// Errors: an index above 3 ([`MathError::IndexOutOfRange`] with row `a`, column `b`).
+    pub fn set_basis(&mut self, a: usize, b: usize) -> MathResult<()> {
+        match (basis(a), basis(b)) {
+            (Some(p), Some(q)) => self.set_both(p, q),
+            _ => Err(MathError::IndexOutOfRange { row: a, col: b }),
+        }
+    }
+
+    /// Applies a preset. Never fails: every preset is a finite state (`q -> -q` of a finite `q`
+    /// is finite, and the products only change sign).
+    pub fn apply(&mut self, preset: Preset) {
+        let quarter_x = rotation_axis(DVec3::X, std::f64::consts::FRAC_PI_2).unwrap_or(quat::I);
+        let (p, q) = match preset {
+            Preset::IjIsK => (quat::I, quat::J),
+            Preset::JiIsMinusK => (quat::J, quat::I),
+            Preset::Commute => (self.p, self.p),
+            Preset::WorkedExample => (
+                quaternion(1.0, 2.0, 3.0, 4.0),
+                quaternion(5.0, 6.0, 7.0, 8.0),
+            ),
+            Preset::NegateQ => (self.p, quat::neg(self.q)),
+            Preset::ZeroQ => (self.p, quaternion(0.0, 0.0, 0.0, 0.0)),
+            Preset::QuarterTurnsAboutX => (quarter_x, quarter_x),
+            Preset::Reset => (START_P, START_Q),
+        };
+        // Every preset is finite and cannot overflow (`-q` and `q = p` keep the magnitudes).
+        if self.set_both(p, q).is_err() {
+            self.p = START_P;
+            self.q = START_Q;
+        }
+    }
+
+    /// `p + q = [s + s', v + v']`.
+    pub fn sum(&self) -> DQuat {
+        add(self.p, self.q)
+    }
+
+    /// The Hamilton product `pq` (formula 5.10).
+    pub fn pq(&self) -> DQuat {
+        hamilton_product(self.p, self.q)
+    }
+
+    /// The Hamilton product the other way round, `qp`.
+    pub fn qp(&self) -> DQuat {
+        hamilton_product(self.q, self.p)
+    }
+
+    /// `pq - qp`, which is `(0, 2 v x v')`: only the cross product of the vector parts
+    /// depends on the order.
+    pub fn commutator(&self) -> DQuat {
+        quat::sub(self.pq(), self.qp())
+    }
+
+    /// `v x v'`, the cross product of the vector parts of `p` and `q`: the vector part of the
+    /// product of the pure quaternions `(0, v)(0, v')`.
+    pub fn cross(&self) -> DVec3 {
+        vector_part(self.pure_product())
+    }
+
+    /// For each component (w, x, y, z), whether `pq` and `qp` differ there, beyond rounding
+    /// (`1e-12 |p||q|`). The real part never differs: `(pq)_w = (qp)_w = ss' - v . v'`.
+    pub fn differs(&self) -> [bool; 4] {
+        let tolerance = 1e-12 * quat::norm(self.p) * quat::norm(self.q);
+        components(self.commutator()).map(|d| d.abs() > tolerance)
+    }
+
+    /// Whether `pq = qp` (no component differs).
+    pub fn commute(&self) -> bool {
+        !self.differs().iter().any(|d| *d)
+    }
+
+    /// The lecture's matrix `P` of `p`, row by row (`values[4 * row + col]`), with `pq = P q`.
+    pub fn left_matrix(&self) -> [f64; 16] {
+        matrix::to_row_major(quat::product_matrix(self.p))
+    }
+
+    /// The conjugate `q* = (q0, -q1, -q2, -q3)`.
+    pub fn conjugate(&self) -> DQuat {
+        conjugate(self.q)
+    }
+
+    /// The norm `|q|`.
+    pub fn norm(&self) -> f64 {
+        quat::norm(self.q)
+    }
+
+    /// `|q|^2`.
+    pub fn norm_squared(&self) -> f64 {
+        quat::norm_squared(self.q)
+    }
+
+    /// `q^-1 = q* / |q|^2`. Errors: `q = 0` ([`MathError::ZeroQuaternion`]).
+    pub fn inverse(&self) -> MathResult<DQuat> {
+        quat::inverse(self.q)
+    }
+
+    /// `q q^-1`, which is `1 = (1, 0, 0, 0)` up to rounding. Errors: `q = 0`.
+    pub fn inverse_check(&self) -> MathResult<DQuat> {
+        Ok(hamilton_product(self.q, self.inverse()?))
+    }
+
+    /// The vectors `u = (0, v)` and `u' = (0, v')` of the vector parts of `p` and `q` as pure
+    /// quaternions, and their product `u u' = (-v . v', v x v')`.
+    pub fn pure_product(&self) -> DQuat {
+        hamilton_product(
+            from_vector(vector_part(self.p)),
+            from_vector(vector_part(self.q)),
+        )
+    }
+
+    /// The real part `s` of `p` as the quaternion `(s, 0, 0, 0)`, times `q`: `s q = q s`, since
+    /// a real number commutes with every quaternion.
+    pub fn scalar_product(&self) -> DQuat {
+        hamilton_product(from_scalar(self.p.w), self.q)
+    }
+
+    /// `q s`, the same product the other way round (equal to [`Algebra::scalar_product`]).
+    pub fn scalar_product_reversed(&self) -> DQuat {
+        hamilton_product(self.q, from_scalar(self.p.w))
+    }
+
+    /// The bar chart of one frame, in a `width` x `height` viewport (CSS pixels): four groups
+    /// `p`, `q`, `pq`, `qp` of four bars each (w grey, x red, y green, z blue, in the chart's
+    /// component order), a zero line with a labelled scale, and a `*` with a dashed outline on
+    /// each bar of `pq` and `qp` where the two products differ. `emphasis` is the renderer's
+    /// text scale (1, or larger in lecture-hall mode): margins grow with it so labels fit.
+    pub fn frame(&self, width: f64, height: f64, emphasis: f64) -> Vec<Drawn> {
+        chart(self, width, height, emphasis.clamp(0.5, 4.0))
+    }
+}
+
+/// The colour of the real part w: a neutral light grey.
+pub const W_COLOR: Rgb = [196, 202, 214];
+/// The colour of the `*` marks and outlines where `pq` and `qp` differ.
+pub const DIFF_COLOR: Rgb = [255, 209, 102];
+const TEXT_COLOR: Rgb = [232, 236, 245];
+const MUTED_COLOR: Rgb = [150, 160, 182];
+const GRID_COLOR: Rgb = [60, 70, 94];
+
+/// The colour of component `index` (0 = w, 1 = x, 2 = y, 3 = z).
+pub fn component_color(index: usize) -> Rgb {
+    match index {
+        1 => X_COLOR,
+        2 => Y_COLOR,
+        3 => Z_COLOR,
+        _ => W_COLOR,
+    }
+}
+
+/// The smallest "nice" number (1, 2, 2.5 or 5 times a power of ten) at least `value` (> 0).
+pub fn nice_ceiling(value: f64) -> f64 {
+    if !(value.is_finite() && value > 0.0) {
+        return 1.0;
+    }
+    let power = 10f64.powf(value.log10().floor());
+    for step in [1.0, 2.0, 2.5, 5.0, 10.0] {
+        if step * power >= value * (1.0 - 1e-12) {
+            return step * power;
+        }
+    }
+    10.0 * power
+}
+
+/// A short label for a value on the chart: at most two decimals, trailing zeros dropped
+/// (`12`, `-0.5`, `0.71`), and no `-0`.
+pub fn short_number(value: f64) -> String {
+    if !value.is_finite() {
+        return "?".to_string();
+    }
+    let magnitude = value.abs();
+    let text = if magnitude >= 1e6 || (magnitude > 0.0 && magnitude < 0.005) {
+        format!("{value:.1e}")
+    } else {
+        let fixed = format!("{value:.2}");
+        let trimmed = fixed.trim_end_matches('0').trim_end_matches('.');
+        trimmed.to_string()
+    };
+    if text == "-0" {
+        "0".to_string()
+    } else {
+        text.replace('-', "\u{2212}")
+    }
+}
+
+fn text(
+    depth: f64,
+    at: [f64; 2],
+    s: impl Into<String>,
+    size: f64,
+    color: Rgb,
+    align: Align,
+) -> Drawn {
+    Drawn::text(depth, at, s, size, color, align)
+}
+
+/// The chart (see [`Algebra::frame`]). Layers: 3 backgrounds, 2 grid, 1 bars, 0 text.
+fn chart(scene: &Algebra, width: f64, height: f64, emphasis: f64) -> Vec<Drawn> {
+    let e = emphasis;
+    let groups: [(&str, DQuat, bool); 4] = [
+        ("p", scene.p(), false),
+        ("q", scene.q(), false),
+        ("pq", scene.pq(), true),
+        ("qp", scene.qp(), true),
+    ];
+    let differs = scene.differs();
+    let order = scene.order().indices();
+
+    let largest = groups
+        .iter()
+        .flat_map(|(_, q, _)| components(*q))
+        .fold(0.0_f64, |m, v| m.max(v.abs()));
+    let top_value = nice_ceiling(largest.max(1.0));
+
+    let left = 14.0 + 44.0 * e;
+    let right = width - 10.0;
+    let top = 18.0 + 34.0 * e;
+    let bottom = height - (14.0 + 44.0 * e);
+    // The bars stay inside the group panels with room for their value labels.
+    let inset = 18.0 * e;
+    let plot_h = (bottom - top - 2.0 * inset).max(10.0);
+    let zero_y = top + inset + 0.5 * plot_h;
+    let to_y = |v: f64| zero_y - v / top_value * 0.5 * plot_h;
+    let band = ((right - left) / 4.0).max(8.0);
+
+    let mut drawn = Vec::with_capacity(120);
+
+    // Title and legend.
+    drawn.push(text(
+        0.0,
+        [left, 10.0 + 11.0 * e],
+        "Components of p, q, pq and qp",
+        13.0,
+        TEXT_COLOR,
+        Align::Left,
+    ));
+    let legend = if scene.commute() {
+        "pq = qp here: they commute"
+    } else {
+        "* pq and qp differ here"
+    };
+    drawn.push(text(
+        0.0,
+        [right, 10.0 + 11.0 * e],
+        legend,
+        12.0,
+        DIFF_COLOR,
+        Align::Right,
+    ));
+
+    // Scale: grid lines and tick labels at -top, -top/2, 0, top/2, top.
+    for step in [-1.0, -0.5, 0.0, 0.5, 1.0] {
+        let v = step * top_value;
+        let y = to_y(v);
+        let (color, line_width) = if step == 0.0 {
+            (MUTED_COLOR, 1.5)
+        } else {
+            (GRID_COLOR, 1.0)
+        };
+        let mut line = Drawn::line(2.0, [left, y], [right, y], color, line_width);
+        if step != 0.0 {
+            line.paint = line.paint.dashed();
+        }
+        drawn.push(line);
+        drawn.push(text(
+            0.0,
+            [left - 6.0, y],
+            short_number(v),
+            11.0,
+            MUTED_COLOR,
+            Align::Right,
+        ));
+    }
+
+    for (g, (name, value, is_product)) in groups.iter().enumerate() {
+        let x0 = left + band * g as f64;
+        let inner = band * 0.84;
+        let pad = 0.5 * (band - inner);
+        let bar_w = inner / 4.0;
+        // A faint panel behind each group; the products get a slightly warmer one.
+        let panel_color: Rgb = if *is_product {
+            [40, 38, 52]
+        } else {
+            [30, 36, 52]
+        };
+        drawn.push(Drawn {
+            depth: 3.0,
+            shape: Shape::Polygon {
+                points: vec![
+                    [x0 + 3.0, top],
+                    [x0 + band - 3.0, top],
+                    [x0 + band - 3.0, bottom],
+                    [x0 + 3.0, bottom],
+                ],
+            },
+            paint: Paint::fill(panel_color, 0.9),
+        });
+        let parts = components(*value);
+        for (slot, index) in order.iter().enumerate() {
+            let v = parts[*index];
+            let color = component_color(*index);
+            let bx = x0 + pad + bar_w * slot as f64;
+            let (l, r) = (bx + 0.12 * bar_w, bx + 0.88 * bar_w);
+            let cx = 0.5 * (l + r);
+            let y = to_y(v);
+            let marked = *is_product && differs[*index];
+            if (y - zero_y).abs() < 1.5 {
+                // A zero (or tiny) component: a short thick tick, so the bar is still visible.
+                drawn.push(Drawn::line(1.0, [l, zero_y], [r, zero_y], color, 3.0));
+            } else {
+                let mut paint = Paint::fill(color, 0.92);
+                if marked {
+                    paint = paint.with_stroke(DIFF_COLOR, 1.0, 2.0).dashed();
+                }
+                drawn.push(Drawn {
+                    depth: 1.0,
+                    shape: Shape::Polygon {
+                        points: vec![[l, zero_y], [r, zero_y], [r, y], [l, y]],
+                    },
+                    paint,
+                });
+            }
+            // The value beside the bar's end, outside the bar.
+            let above = v >= 0.0;
+            let gap = 9.0 * e;
+            let label_y = if above { y - gap } else { y + gap };
+            let label = if marked {
+                format!("{}*", short_number(v))
+            } else {
+                short_number(v)
+            };
+            drawn.push(text(
+                0.0,
+                [cx, label_y],
+                label,
+                10.5,
+                if marked {
+                    DIFF_COLOR
+                } else {
+                    lighten(color, 0.45)
+                },
+                Align::Center,
+            ));
+            // The component name under the chart.
+            drawn.push(text(
+                0.0,
+                [cx, bottom + 12.0 * e],
+                COMPONENT_NAMES[*index],
+                12.0,
+                lighten(color, 0.35),
+                Align::Center,
+            ));
+        }
+        drawn.push(text(
+            0.0,
+            [x0 + 0.5 * band, bottom + 31.0 * e],
+            *name,
+            16.0,
+            TEXT_COLOR,
+            Align::Center,
+        ));
+    }
+
+    sort_far_to_near(&mut drawn);
+    drawn
+}
