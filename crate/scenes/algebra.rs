@@ -418,18 +418,58 @@ pub fn component_color(index: usize) -> Rgb {
     }
 }
 
-/// The smallest "nice" number (1, 2, 2.5 or 5 times a power of ten) at least `value` (> 0).
-pub fn nice_ceiling(value: f64) -> f64 {
+/// The smallest "nice" step (1, 2, 2.5 or 5 times a power of ten) at least `value` (> 0);
+/// 1 for zero, negative or non-finite input.
+pub fn nice_step(value: f64) -> f64 {
     if !(value.is_finite() && value > 0.0) {
         return 1.0;
     }
     let power = 10f64.powf(value.log10().floor());
-    for step in [1.0, 2.0, 2.5, 5.0, 10.0] {
+    for step in [1.0, 2.0, 2.5, 5.0] {
         if step * power >= value * (1.0 - 1e-12) {
             return step * power;
         }
     }
     10.0 * power
+}
+
+/// The value axis of the chart: from `low` to `high` (both multiples of `step`, `low <= 0 <=
+/// high`) covering every value in `values`, with about four steps; 0 to 1 when all are 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scale {
+    pub low: f64,
+    pub high: f64,
+    pub step: f64,
+}
+
+impl Scale {
+    /// The scale for `values` (non-finite values are ignored).
+    pub fn covering(values: &[f64]) -> Scale {
+        let finite = values.iter().filter(|v| v.is_finite());
+        let high = finite.clone().fold(0.0_f64, |m, v| m.max(*v));
+        let low = finite.fold(0.0_f64, |m, v| m.min(*v));
+        let span = (high - low).max(1.0);
+        let step = nice_step(span / 4.0);
+        let high = (high / step - 1e-9).ceil().max(0.0) * step;
+        let low = (low / step + 1e-9).floor().min(0.0) * step;
+        if high - low < step {
+            // Every value is zero: show 0 to 1, so the empty bars sit on a readable scale.
+            return Scale {
+                low: 0.0,
+                high: 1.0,
+                step: 0.25,
+            };
+        }
+        Scale { low, high, step }
+    }
+
+    /// The tick values from `low` to `high`, one per step.
+    pub fn ticks(&self) -> Vec<f64> {
+        let count = ((self.high - self.low) / self.step).round() as usize;
+        (0..=count.min(40))
+            .map(|i| self.low + self.step * i as f64)
+            .collect()
+    }
 }
 
 /// A short label for a value on the chart: at most two decimals, trailing zeros dropped
@@ -476,59 +516,72 @@ fn chart(scene: &Algebra, width: f64, height: f64, emphasis: f64) -> Vec<Drawn> 
     let differs = scene.differs();
     let order = scene.order().indices();
 
-    let largest = groups
-        .iter()
-        .flat_map(|(_, q, _)| components(*q))
-        .fold(0.0_f64, |m, v| m.max(v.abs()));
-    let top_value = nice_ceiling(largest.max(1.0));
+    let values: Vec<f64> = groups.iter().flat_map(|(_, q, _)| components(*q)).collect();
+    let scale = Scale::covering(&values);
 
     let left = 14.0 + 44.0 * e;
     let right = width - 10.0;
-    let top = 18.0 + 34.0 * e;
+    let top = 18.0 + 34.0 * e + 8.0 * e; // room for the title (and a second legend line)
     let bottom = height - (14.0 + 44.0 * e);
     // The bars stay inside the group panels with room for their value labels.
     let inset = 18.0 * e;
     let plot_h = (bottom - top - 2.0 * inset).max(10.0);
-    let zero_y = top + inset + 0.5 * plot_h;
-    let to_y = |v: f64| zero_y - v / top_value * 0.5 * plot_h;
+    let to_y = |v: f64| top + inset + (scale.high - v) / (scale.high - scale.low) * plot_h;
+    let zero_y = to_y(0.0);
     let band = ((right - left) / 4.0).max(8.0);
 
     let mut drawn = Vec::with_capacity(120);
 
-    // Title and legend.
-    drawn.push(text(
-        0.0,
-        [left, 10.0 + 11.0 * e],
-        "Components of p, q, pq and qp",
-        13.0,
-        TEXT_COLOR,
-        Align::Left,
-    ));
+    // Title and legend; the legend gets its own line when both do not fit on one.
+    let title = "Components of p, q, pq and qp";
     let legend = if scene.commute() {
         "pq = qp here: they commute"
     } else {
         "* pq and qp differ here"
     };
+    let text_width = |s: &str, size: f64| s.chars().count() as f64 * size * 0.56 * e;
+    let title_y = 10.0 + 11.0 * e;
+    let one_line = left + text_width(title, 13.0) + 24.0 + text_width(legend, 12.0) <= right;
     drawn.push(text(
         0.0,
-        [right, 10.0 + 11.0 * e],
-        legend,
-        12.0,
-        DIFF_COLOR,
-        Align::Right,
+        [left, title_y],
+        title,
+        13.0,
+        TEXT_COLOR,
+        Align::Left,
     ));
+    drawn.push(if one_line {
+        text(
+            0.0,
+            [right, title_y],
+            legend,
+            12.0,
+            DIFF_COLOR,
+            Align::Right,
+        )
+    } else {
+        text(
+            0.0,
+            [left, title_y + 17.0 * e],
+            legend,
+            12.0,
+            DIFF_COLOR,
+            Align::Left,
+        )
+    });
 
-    // Scale: grid lines and tick labels at -top, -top/2, 0, top/2, top.
-    for step in [-1.0, -0.5, 0.0, 0.5, 1.0] {
-        let v = step * top_value;
+    // Scale: a grid line and a label at every step; the zero line stands out.
+    for v in scale.ticks() {
+        let zero = v.abs() < 0.5 * scale.step;
+        let v = if zero { 0.0 } else { v };
         let y = to_y(v);
-        let (color, line_width) = if step == 0.0 {
+        let (color, line_width) = if zero {
             (MUTED_COLOR, 1.5)
         } else {
             (GRID_COLOR, 1.0)
         };
         let mut line = Drawn::line(2.0, [left, y], [right, y], color, line_width);
-        if step != 0.0 {
+        if !zero {
             line.paint = line.paint.dashed();
         }
         drawn.push(line);

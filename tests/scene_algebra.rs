@@ -1,0 +1,712 @@
+//! Scene 2, quaternion algebra: the scene's state, presets and readouts in the lecture's terms
+//! (checked against values derived by hand, or against glam as an independent oracle), its bar
+//! chart natively, and in Chromium the real pixels of the scene class.
+
+mod common;
+
+use common::*;
+use glam::{DQuat, DVec3, DVec4};
+use quaternion_playground::matrix;
+use quaternion_playground::picture::{Drawn, Shape};
+use quaternion_playground::quaternion::{components, quaternion};
+use quaternion_playground::scene::{X_COLOR, Y_COLOR, Z_COLOR};
+use quaternion_playground::scenes::algebra::*;
+use quaternion_playground::MathError;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+/// glam's `DQuat` from the lecture's order (w, x, y, z); glam's `*` is the Hamilton product and
+/// serves as the oracle.
+fn glam(w: f64, x: f64, y: f64, z: f64) -> DQuat {
+    DQuat::from_xyzw(x, y, z, w)
+}
+
+fn with(p: DQuat, q: DQuat) -> Algebra {
+    let mut scene = Algebra::default();
+    scene.set_both(p, q).expect("finite p and q");
+    scene
+}
+
+fn texts(drawn: &[Drawn]) -> Vec<(String, f64, [f64; 2])> {
+    drawn
+        .iter()
+        .filter_map(|d| match &d.shape {
+            Shape::Text { text, size, at, .. } => Some((text.clone(), *size, *at)),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The bars of the chart: filled polygons and the ticks of zero components, on layer 1.
+fn bars(drawn: &[Drawn]) -> Vec<&Drawn> {
+    drawn.iter().filter(|d| d.depth == 1.0).collect()
+}
+
+// ---------------------------------------------------------------- the products
+
+#[wasm_bindgen_test(unsupported = test)]
+fn worked_example_pq_is_minus_60_12_30_24_and_qp_is_minus_60_20_14_32() {
+    // By hand, formula (5.10) with p = (1, 2, 3, 4), q = (5, 6, 7, 8):
+    //   w = 1*5 - 2*6 - 3*7 - 4*8 = 5 - 12 - 21 - 32 = -60
+    //   x = 1*6 + 2*5 + 3*8 - 4*7 = 6 + 10 + 24 - 28 = 12
+    //   y = 1*7 - 2*8 + 3*5 + 4*6 = 7 - 16 + 15 + 24 = 30
+    //   z = 1*8 + 2*7 - 3*6 + 4*5 = 8 + 14 - 18 + 20 = 24
+    // and the other way round, q first:
+    //   w = 5 - 12 - 21 - 32 = -60, x = 5*2 + 6*1 + 7*4 - 8*3 = 20,
+    //   y = 5*3 - 6*4 + 7*1 + 8*2 = 14, z = 5*4 + 6*3 - 7*2 + 8*1 = 32.
+    let mut scene = Algebra::default();
+    scene.apply(Preset::WorkedExample);
+    assert_quat("p", scene.p(), quaternion(1.0, 2.0, 3.0, 4.0), 0.0);
+    assert_quat("q", scene.q(), quaternion(5.0, 6.0, 7.0, 8.0), 0.0);
+    assert_quat("pq", scene.pq(), quaternion(-60.0, 12.0, 30.0, 24.0), 1e-12);
+    assert_quat("qp", scene.qp(), quaternion(-60.0, 20.0, 14.0, 32.0), 1e-12);
+    assert_eq!(
+        scene.differs(),
+        [false, true, true, true],
+        "the real parts agree, all three imaginary parts differ"
+    );
+    assert!(!scene.commute());
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn pq_minus_qp_is_zero_real_part_and_twice_v_cross_v_prime() {
+    // Worked example by hand: v x v' = (2, 3, 4) x (6, 7, 8)
+    //   = (3*8 - 4*7, 4*6 - 2*8, 2*7 - 3*6) = (-4, 8, -4), so pq - qp = (0, -8, 16, -8),
+    // which is also (-60, 12, 30, 24) - (-60, 20, 14, 32).
+    let mut scene = Algebra::default();
+    scene.apply(Preset::WorkedExample);
+    assert_vec3("v x v'", scene.cross(), DVec3::new(-4.0, 8.0, -4.0), 1e-12);
+    assert_quat(
+        "pq - qp",
+        scene.commutator(),
+        quaternion(0.0, -8.0, 16.0, -8.0),
+        1e-12,
+    );
+    // Any p and q: glam's cross product and glam's products are the oracle.
+    let mut rng = Rng::new(0xA16E_B7A2);
+    for _ in 0..SWEEP {
+        let (p, q) = (rng.quaternion(), rng.quaternion());
+        let scene = with(p, q);
+        let v = DVec3::new(p.x, p.y, p.z);
+        let v2 = DVec3::new(q.x, q.y, q.z);
+        let twice_cross = 2.0 * v.cross(v2);
+        assert_quat(
+            "pq - qp = (0, 2 v x v')",
+            scene.commutator(),
+            glam(0.0, twice_cross.x, twice_cross.y, twice_cross.z),
+            1e-12,
+        );
+        assert_vec3("v x v'", scene.cross(), v.cross(v2), 1e-12);
+        assert_quat("pq is glam's p * q", scene.pq(), p * q, 1e-12);
+        assert_quat("qp is glam's q * p", scene.qp(), q * p, 1e-12);
+        assert!(
+            !scene.differs()[0],
+            "the real parts of pq and qp never differ: both are ss' - v . v'"
+        );
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_starting_pair_differs_in_x_y_and_z() {
+    // p = (1, 1, 2, 0), q = (2, 0, 1, 1) by hand with (5.10):
+    //   pq = (2 - 0 - 2 - 0, 0 + 2 + 2 - 0, 1 - 1 + 4 + 0, 1 + 1 - 0 + 0) = (0, 4, 4, 2)
+    //   v x v' = (1, 2, 0) x (0, 1, 1) = (2*1 - 0*1, 0*0 - 1*1, 1*1 - 2*0) = (2, -1, 1)
+    //   qp = pq - 2 v x v' = (0, 4 - 4, 4 + 2, 2 - 2) = (0, 0, 6, 0)
+    let scene = Algebra::default();
+    assert_quat("start p", scene.p(), START_P, 0.0);
+    assert_quat("start q", scene.q(), START_Q, 0.0);
+    assert_quat("pq", scene.pq(), quaternion(0.0, 4.0, 4.0, 2.0), 1e-12);
+    assert_quat("qp", scene.qp(), quaternion(0.0, 0.0, 6.0, 0.0), 1e-12);
+    assert_eq!(scene.differs(), [false, true, true, true]);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn p_plus_q_adds_component_by_component() {
+    // (1, 1, 2, 0) + (2, 0, 1, 1) = (3, 1, 3, 1)
+    assert_quat(
+        "p + q",
+        Algebra::default().sum(),
+        quaternion(3.0, 1.0, 3.0, 1.0),
+        0.0,
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn ij_is_k_and_ji_is_minus_k_from_the_presets() {
+    let mut scene = Algebra::default();
+    scene.apply(Preset::IjIsK);
+    assert_quat("p = i", scene.p(), quaternion(0.0, 1.0, 0.0, 0.0), 0.0);
+    assert_quat("q = j", scene.q(), quaternion(0.0, 0.0, 1.0, 0.0), 0.0);
+    assert_quat("ij = k", scene.pq(), quaternion(0.0, 0.0, 0.0, 1.0), 0.0);
+    assert_quat("ji = -k", scene.qp(), quaternion(0.0, 0.0, 0.0, -1.0), 0.0);
+    assert_eq!(
+        scene.differs(),
+        [false, false, false, true],
+        "only k differs"
+    );
+    scene.apply(Preset::JiIsMinusK);
+    assert_quat("ji = -k", scene.pq(), quaternion(0.0, 0.0, 0.0, -1.0), 0.0);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn basis_table_follows_i2_j2_k2_ijk_minus_one() {
+    // The lecture's special products: i^2 = j^2 = k^2 = -1, ij = k, ji = -k, jk = i, kj = -i,
+    // ki = j, ik = -j, and 1 times anything is itself. Rows are p, columns q.
+    let expected = [
+        ["1", "i", "j", "k"],
+        ["i", "-1", "k", "-j"],
+        ["j", "-k", "-1", "i"],
+        ["k", "j", "-i", "-1"],
+    ];
+    for (a, row) in expected.iter().enumerate() {
+        for (b, want) in row.iter().enumerate() {
+            assert_eq!(
+                basis_product(a, b).as_deref(),
+                Some(*want),
+                "{} times {}",
+                BASIS_NAMES[a],
+                BASIS_NAMES[b]
+            );
+            let mut scene = Algebra::default();
+            scene.set_basis(a, b).expect("a basis pair");
+            assert_eq!(basis_name(scene.pq()).as_deref(), Some(*want));
+        }
+    }
+    // ijk = (ij)k = k k = -1.
+    let ij = basis(1).and_then(|i| basis(2).map(|j| i * j));
+    let ijk = ij.and_then(|ij| basis(3).map(|k| ij * k));
+    assert_eq!(ijk.and_then(basis_name).as_deref(), Some("-1"), "ijk = -1");
+    assert_eq!(basis_product(4, 0), None, "there is no fifth basis element");
+    assert_eq!(basis_name(quaternion(0.5, 0.5, 0.0, 0.0)), None);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn a_quaternion_commutes_with_itself_so_the_commute_preset_marks_nothing() {
+    let mut scene = Algebra::default();
+    scene.apply(Preset::WorkedExample);
+    scene.apply(Preset::Commute);
+    assert_quat("q = p", scene.q(), quaternion(1.0, 2.0, 3.0, 4.0), 0.0);
+    assert_quat("pq = qp", scene.pq(), scene.qp(), 0.0);
+    assert_eq!(scene.differs(), [false; 4]);
+    assert!(scene.commute());
+    assert_vec3("v x v = 0", scene.cross(), DVec3::ZERO, 0.0);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn a_real_number_commutes_with_every_quaternion() {
+    // s = (s, 0, 0, 0): s q = (s q0, s q1, s q2, s q3) = q s. With p = (1, 1, 2, 0), s = 1,
+    // so s q = q = (2, 0, 1, 1).
+    let scene = Algebra::default();
+    assert_quat("1 q = q", scene.scalar_product(), START_Q, 0.0);
+    let mut rng = Rng::new(7);
+    for _ in 0..SWEEP {
+        let (s, q) = (rng.range(-3.0, 3.0), rng.quaternion());
+        let scene = with(glam(s, 0.0, 0.0, 0.0), q);
+        assert_quat(
+            "s q = q s",
+            scene.scalar_product(),
+            scene.scalar_product_reversed(),
+            1e-15,
+        );
+        assert_quat("s q is scaling", scene.scalar_product(), q * s, 1e-12);
+        assert!(scene.commute(), "a real p commutes with q");
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn product_of_pure_quaternions_is_minus_dot_and_cross() {
+    // u = (0, 1, 2, 0), u' = (0, 0, 1, 1): u . u' = 0 + 2 + 0 = 2, u x u' = (2, -1, 1),
+    // so u u' = (-2, 2, -1, 1).
+    assert_quat(
+        "u u' for the starting pair",
+        Algebra::default().pure_product(),
+        quaternion(-2.0, 2.0, -1.0, 1.0),
+        1e-15,
+    );
+    let mut rng = Rng::new(11);
+    for _ in 0..SWEEP {
+        let (p, q) = (rng.quaternion(), rng.quaternion());
+        let (u, u2) = (DVec3::new(p.x, p.y, p.z), DVec3::new(q.x, q.y, q.z));
+        let c = u.cross(u2);
+        assert_quat(
+            "(0, u)(0, u') = (-u . u', u x u')",
+            with(p, q).pure_product(),
+            glam(-u.dot(u2), c.x, c.y, c.z),
+            1e-12,
+        );
+    }
+}
+
+// ---------------------------------------------------------------- the matrix P
+
+#[wasm_bindgen_test(unsupported = test)]
+fn left_matrix_of_the_worked_example_is_laid_out_as_in_the_lecture() {
+    // P of p = (1, 2, 3, 4): rows [p0 -p1 -p2 -p3], [p1 p0 -p3 p2], [p2 p3 p0 -p1],
+    // [p3 -p2 p1 p0].
+    let mut scene = Algebra::default();
+    scene.apply(Preset::WorkedExample);
+    let expected = [
+        1.0, -2.0, -3.0, -4.0, //
+        2.0, 1.0, -4.0, 3.0, //
+        3.0, 4.0, 1.0, -2.0, //
+        4.0, -3.0, 2.0, 1.0,
+    ];
+    assert_all_close("P row by row", &scene.left_matrix(), &expected, 0.0);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn matrix_p_times_the_column_of_q_is_pq() {
+    let mut rng = Rng::new(0x5EED);
+    for _ in 0..SWEEP {
+        let (p, q) = (rng.quaternion(), rng.quaternion());
+        let scene = with(p, q);
+        let m = matrix::from_row_major(&scene.left_matrix()).expect("16 finite numbers");
+        let column = m * DVec4::new(q.w, q.x, q.y, q.z);
+        assert_all_close(
+            "P [q0 q1 q2 q3]^T = pq (glam's p * q)",
+            &column.to_array(),
+            &components(p * q),
+            1e-12,
+        );
+    }
+}
+
+// ---------------------------------------------------------------- conjugate, norm, inverse
+
+#[wasm_bindgen_test(unsupported = test)]
+fn inverse_is_conjugate_over_norm_squared_and_q_times_it_is_one() {
+    // q = (1, 2, 3, 4): q* = (1, -2, -3, -4), |q|^2 = 1 + 4 + 9 + 16 = 30, |q| = sqrt 30,
+    // q^-1 = (1, -2, -3, -4) / 30.
+    let scene = with(START_P, quaternion(1.0, 2.0, 3.0, 4.0));
+    assert_quat(
+        "q*",
+        scene.conjugate(),
+        quaternion(1.0, -2.0, -3.0, -4.0),
+        0.0,
+    );
+    assert_close("|q|^2", scene.norm_squared(), 30.0, 1e-12);
+    assert_close("|q|", scene.norm(), 30f64.sqrt(), 1e-12);
+    let inverse = scene.inverse().expect("q is not zero");
+    assert_quat(
+        "q^-1 = q* / |q|^2",
+        inverse,
+        quaternion(1.0 / 30.0, -2.0 / 30.0, -3.0 / 30.0, -4.0 / 30.0),
+        1e-15,
+    );
+    // glam's inverse is only the conjugate: it assumes |q| = 1 (see the README).
+    assert_close(
+        "glam's (1,2,3,4) times its 'inverse' is 30, not 1",
+        (glam(1.0, 2.0, 3.0, 4.0) * glam(1.0, 2.0, 3.0, 4.0).inverse()).w,
+        30.0,
+        1e-12,
+    );
+    let mut rng = Rng::new(3);
+    for _ in 0..SWEEP {
+        let q = rng.quaternion();
+        let scene = with(START_P, q);
+        assert_quat(
+            "q q^-1 = 1",
+            scene.inverse_check().expect("nonzero"),
+            glam(1.0, 0.0, 0.0, 0.0),
+            1e-12,
+        );
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn zero_q_has_no_inverse_but_everything_else_still_shows() {
+    let mut scene = Algebra::default();
+    scene.apply(Preset::ZeroQ);
+    assert_eq!(
+        scene.inverse(),
+        Err(MathError::ZeroQuaternion {
+            operation: "invert"
+        })
+    );
+    assert!(scene.inverse_check().is_err());
+    let message = scene.inverse().map(|_| ()).unwrap_err().to_string();
+    assert!(
+        message.contains("cannot invert the zero quaternion"),
+        "{message}"
+    );
+    assert_quat("p + 0 = p", scene.sum(), START_P, 0.0);
+    assert_quat("p 0 = 0", scene.pq(), glam(0.0, 0.0, 0.0, 0.0), 0.0);
+    assert_quat("0 p = 0", scene.qp(), glam(0.0, 0.0, 0.0, 0.0), 0.0);
+    assert_close("|0| = 0", scene.norm(), 0.0, 0.0);
+    assert_quat("0* = 0", scene.conjugate(), glam(0.0, 0.0, 0.0, 0.0), 0.0);
+    assert!(scene.commute(), "zero commutes with everything");
+    assert_eq!(
+        bars(&scene.frame(480.0, 360.0, 1.0)).len(),
+        16,
+        "the chart still draws"
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn q_to_minus_q_flips_the_sign_of_every_product() {
+    let mut scene = Algebra::default();
+    scene.apply(Preset::WorkedExample);
+    scene.apply(Preset::NegateQ);
+    assert_quat("-q", scene.q(), quaternion(-5.0, -6.0, -7.0, -8.0), 0.0);
+    assert_quat(
+        "p(-q) = -(pq)",
+        scene.pq(),
+        quaternion(60.0, -12.0, -30.0, -24.0),
+        1e-12,
+    );
+    assert_quat(
+        "(-q)p = -(qp)",
+        scene.qp(),
+        quaternion(60.0, -20.0, -14.0, -32.0),
+        1e-12,
+    );
+    assert_close("|-q| = |q|", scene.norm(), 174f64.sqrt(), 1e-12);
+    scene.apply(Preset::NegateQ);
+    assert_quat("-(-q) = q", scene.q(), quaternion(5.0, 6.0, 7.0, 8.0), 0.0);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn ninety_degrees_about_x_twice_is_i_the_half_turn_about_x() {
+    // q = (cos 45deg, sin 45deg, 0, 0); q q = (cos^2 - sin^2, 2 sin cos, 0, 0) = (cos 90deg,
+    // sin 90deg, 0, 0) = (0, 1, 0, 0) = i: 180 degrees about x.
+    let mut scene = Algebra::default();
+    scene.apply(Preset::QuarterTurnsAboutX);
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    assert_quat("p = q", scene.q(), quaternion(h, h, 0.0, 0.0), 1e-15);
+    assert_quat("pq = i", scene.pq(), quaternion(0.0, 1.0, 0.0, 0.0), 1e-15);
+    assert!(scene.commute());
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn reset_returns_to_the_starting_pair() {
+    let mut scene = Algebra::default();
+    scene.apply(Preset::WorkedExample);
+    scene.apply(Preset::Reset);
+    assert_eq!(scene, Algebra::default());
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn preset_names_round_trip() {
+    for preset in Preset::ALL {
+        assert_eq!(Preset::parse(preset.name()), Some(preset));
+    }
+    assert_eq!(Preset::parse("nope"), None);
+    assert_eq!(Factor::parse(" Q "), Some(Factor::Q));
+    assert_eq!(Factor::parse("r"), None);
+    assert_eq!(ComponentOrder::parse("xyzw"), Some(ComponentOrder::Xyzw));
+    assert_eq!(ComponentOrder::parse("wzyx"), None);
+}
+
+// ---------------------------------------------------------------- bad input
+
+#[wasm_bindgen_test(unsupported = test)]
+fn bad_input_keeps_the_last_good_state() {
+    let mut scene = Algebra::default();
+    scene
+        .set_component(Factor::Q, 1, 2.5)
+        .expect("a finite component");
+    let good = scene;
+    assert_quat("q.x = 2.5", scene.q(), quaternion(2.0, 2.5, 1.0, 1.0), 0.0);
+
+    let nan = scene.set_component(Factor::P, 0, f64::NAN);
+    assert_eq!(
+        nan,
+        Err(MathError::NotFinite {
+            what: "p.w".to_string()
+        })
+    );
+    assert!(scene.set_component(Factor::Q, 3, f64::INFINITY).is_err());
+    assert!(
+        scene.set_component(Factor::P, 4, 1.0).is_err(),
+        "there is no fifth component"
+    );
+    assert!(
+        scene.set_basis(0, 4).is_err(),
+        "there is no fifth basis element"
+    );
+    assert!(scene
+        .set(Factor::Q, quaternion(0.0, f64::NEG_INFINITY, 0.0, 0.0))
+        .is_err());
+    // Finite, but the products overflow: 1e200 * 1e200 is Infinity.
+    scene
+        .set_component(Factor::P, 0, 1e200)
+        .expect("p alone is fine");
+    let before_overflow = scene;
+    let overflow = scene.set_component(Factor::Q, 0, 1e200);
+    assert!(
+        matches!(overflow, Err(MathError::NotFinite { .. })),
+        "{overflow:?}"
+    );
+    assert_eq!(scene, before_overflow, "an overflowing product is refused");
+    scene
+        .set_component(Factor::P, 0, 1.0)
+        .expect("back to p.w = 1");
+    assert_eq!(scene, good, "every refused input left the state as it was");
+}
+
+// ---------------------------------------------------------------- the chart
+
+#[wasm_bindgen_test(unsupported = test)]
+fn chart_has_four_labelled_groups_of_four_coloured_bars() {
+    let drawn = Algebra::default().frame(640.0, 480.0, 1.0);
+    let labels = texts(&drawn);
+    for group in ["p", "q", "pq", "qp"] {
+        assert_eq!(
+            labels
+                .iter()
+                .filter(|(t, size, _)| t == group && *size == 16.0)
+                .count(),
+            1,
+            "group label {group}"
+        );
+    }
+    for name in COMPONENT_NAMES {
+        assert_eq!(
+            labels.iter().filter(|(t, _, _)| t == name).count(),
+            4,
+            "component label {name} under each group"
+        );
+    }
+    let bars = bars(&drawn);
+    assert_eq!(bars.len(), 16);
+    let colour = |d: &Drawn| match (&d.shape, d.paint.fill, d.paint.stroke) {
+        (Shape::Polygon { .. }, Some((c, _)), _) => c,
+        (_, _, Some((c, _, _))) => c,
+        _ => [0, 0, 0],
+    };
+    // Groups in order p, q, pq, qp, each w, x, y, z: grey, red, green, blue.
+    for (n, bar) in bars.iter().enumerate() {
+        let expected = [W_COLOR, X_COLOR, Y_COLOR, Z_COLOR][n % 4];
+        assert_eq!(colour(bar), expected, "bar {n}");
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn chart_marks_exactly_the_components_where_pq_and_qp_differ() {
+    let mut scene = Algebra::default();
+    scene.apply(Preset::IjIsK); // only k differs: ij = k, ji = -k
+    let drawn = scene.frame(640.0, 480.0, 1.0);
+    let starred: Vec<String> = texts(&drawn)
+        .into_iter()
+        .map(|(t, _, _)| t)
+        .filter(|t| t.ends_with('*') && t.len() > 1)
+        .collect();
+    assert_eq!(starred, vec!["1*", "\u{2212}1*"], "pq.z = 1 and qp.z = -1");
+    let dashed_bars = bars(&drawn).iter().filter(|d| d.paint.dashed).count();
+    assert_eq!(dashed_bars, 2);
+    assert!(texts(&drawn).iter().any(|(t, _, _)| t.contains("differ")));
+
+    scene.apply(Preset::Commute);
+    let drawn = scene.frame(640.0, 480.0, 1.0);
+    assert!(bars(&drawn).iter().all(|d| !d.paint.dashed));
+    assert!(texts(&drawn).iter().any(|(t, _, _)| t.contains("commute")));
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn chart_stays_inside_the_viewport_at_every_size_and_emphasis() {
+    let mut scene = Algebra::default();
+    for preset in [Preset::WorkedExample, Preset::ZeroQ, Preset::IjIsK] {
+        scene.apply(preset);
+        for (w, h, e) in [
+            (640.0, 480.0, 1.0),
+            (320.0, 240.0, 1.0),
+            (1000.0, 560.0, 1.7),
+        ] {
+            for d in scene.frame(w, h, e) {
+                let points: Vec<[f64; 2]> = match &d.shape {
+                    Shape::Polygon { points } | Shape::Polyline { points } => points.clone(),
+                    Shape::Text { at, .. } => vec![*at],
+                    _ => vec![],
+                };
+                for [x, y] in points {
+                    assert!(
+                        (0.0..=w).contains(&x) && (0.0..=h).contains(&y),
+                        "{preset:?} at {w}x{h}, emphasis {e}: ({x}, {y}) is outside"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn chart_bar_heights_are_proportional_to_the_components() {
+    let mut scene = Algebra::default();
+    scene.apply(Preset::WorkedExample);
+    let drawn = scene.frame(640.0, 480.0, 1.0);
+    // pq = (-60, 12, 30, 24): bar 8 is pq.w, bar 10 is pq.y. Heights are value times one
+    // pixel scale, so pq.w / pq.y = -60 / 30 = -2 (screen y grows down).
+    let height = |d: &Drawn| match &d.shape {
+        Shape::Polygon { points } => points[0][1] - points[2][1],
+        _ => 0.0,
+    };
+    let bars = bars(&drawn);
+    assert_close(
+        "pq.w / pq.y",
+        height(bars[8]) / height(bars[10]),
+        -2.0,
+        1e-9,
+    );
+    assert_close(
+        "qp.z / pq.x = 32 / 12",
+        height(bars[15]) / height(bars[9]),
+        32.0 / 12.0,
+        1e-9,
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn chart_in_xyzw_order_lists_w_last() {
+    let mut scene = Algebra::default();
+    scene.set_order(ComponentOrder::Xyzw);
+    let drawn = scene.frame(640.0, 480.0, 1.0);
+    let names: Vec<String> = texts(&drawn)
+        .into_iter()
+        .filter(|(t, size, _)| COMPONENT_NAMES.contains(&t.as_str()) && *size == 12.0)
+        .take(4)
+        .map(|(t, _, _)| t)
+        .collect();
+    // Texts are sorted far to near with equal depths in order of creation: group p first.
+    assert_eq!(names, ["x", "y", "z", "w"]);
+    let first = bars(&drawn)[0];
+    assert_eq!(
+        first.paint.fill.map(|f| f.0),
+        Some(X_COLOR),
+        "the first bar is x"
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn chart_scale_covers_the_values_with_nice_steps() {
+    let s = Scale::covering(&[-60.0, 32.0, 12.0]);
+    assert!(s.low <= -60.0 && s.high >= 32.0, "{s:?}");
+    assert_eq!(s.step, 25.0, "a span of 92 in about four steps: 25");
+    assert_eq!(s.ticks().first(), Some(&-75.0));
+    assert_eq!(s.ticks().last(), Some(&50.0));
+    let unit = Scale::covering(&[0.0, 0.0]);
+    assert_eq!((unit.low, unit.high), (0.0, 1.0), "all zero: 0 to 1");
+    assert_eq!(nice_step(0.3), 0.5);
+    assert_eq!(nice_step(2.1), 2.5);
+    assert_eq!(nice_step(f64::NAN), 1.0);
+    assert_eq!(short_number(-60.0), "\u{2212}60");
+    assert_eq!(short_number(0.7071), "0.71");
+    assert_eq!(short_number(-0.001), "\u{2212}1.0e\u{2212}3");
+    assert_eq!(short_number(-0.0), "0");
+}
+
+// ---------------------------------------------------------------- in Chromium
+
+#[cfg(target_arch = "wasm32")]
+mod in_the_browser {
+    use super::*;
+    use quaternion_playground::bindings::AlgebraScene;
+    use quaternion_playground::renderer::BACKGROUND;
+    use wasm_bindgen::JsCast;
+    use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+    fn canvas(width: u32, height: u32) -> CanvasRenderingContext2d {
+        let document = web_sys::window()
+            .expect("window")
+            .document()
+            .expect("document");
+        let canvas: HtmlCanvasElement = document
+            .create_element("canvas")
+            .expect("canvas")
+            .dyn_into()
+            .expect("a canvas");
+        canvas.set_width(width);
+        canvas.set_height(height);
+        canvas
+            .get_context("2d")
+            .expect("2d")
+            .expect("2d context")
+            .dyn_into()
+            .expect("a 2d context")
+    }
+
+    /// How many pixels are within 30 (per channel) of `color`.
+    fn count(ctx: &CanvasRenderingContext2d, w: f64, h: f64, color: [u8; 3]) -> usize {
+        let data = ctx.get_image_data(0.0, 0.0, w, h).expect("pixels").data();
+        data.chunks(4)
+            .filter(|px| (0..3).all(|c| (px[c] as i32 - color[c] as i32).abs() <= 30))
+            .count()
+    }
+
+    fn numbers(a: js_sys::Array) -> Vec<f64> {
+        a.iter().map(|v| v.as_f64().unwrap_or(f64::NAN)).collect()
+    }
+
+    #[wasm_bindgen_test]
+    fn scene_class_draws_red_green_blue_bars_and_diff_marks() {
+        let (w, h) = (480.0, 360.0);
+        let ctx = canvas(w as u32, h as u32);
+        let mut scene = AlgebraScene::new(ctx.clone(), w, h, 1.0)
+            .map_err(|_| "new")
+            .expect("a scene");
+        scene
+            .preset("worked-example")
+            .map_err(|_| "preset")
+            .expect("a known preset");
+        scene.draw().map_err(|_| "draw").expect("drawing works");
+        let corner = ctx
+            .get_image_data(1.0, 1.0, 1.0, 1.0)
+            .expect("pixel")
+            .data();
+        assert_eq!([corner[0], corner[1], corner[2]], BACKGROUND);
+        for (name, color) in [
+            ("x", X_COLOR),
+            ("y", Y_COLOR),
+            ("z", Z_COLOR),
+            ("w", W_COLOR),
+        ] {
+            let n = count(&ctx, w, h, color);
+            assert!(n > 200, "{name} bars: only {n} pixels near {color:?}");
+        }
+        let marks = count(&ctx, w, h, DIFF_COLOR);
+        assert!(marks > 50, "diff marks: only {marks} pixels");
+        assert_all_close(
+            "pq through the binding",
+            &numbers(scene.pq()),
+            &[-60.0, 12.0, 30.0, 24.0],
+            1e-12,
+        );
+    }
+
+    #[wasm_bindgen_test]
+    fn scene_class_refuses_bad_input_and_keeps_its_state() {
+        let ctx = canvas(200, 150);
+        let mut scene = AlgebraScene::new(ctx, 200.0, 150.0, 1.0)
+            .map_err(|_| "new")
+            .expect("a scene");
+        assert!(scene.preset("nope").is_err());
+        assert!(scene.set_component("r", 0.0, 1.0).is_err());
+        assert!(scene.set_component("p", 4.0, 1.0).is_err());
+        assert!(scene.set_component("p", 0.5, 1.0).is_err());
+        assert!(scene.set_component("q", 0.0, f64::NAN).is_err());
+        assert!(scene.set_basis(1.0, 7.0).is_err());
+        assert!(scene.set_component_order("zyx").is_err());
+        assert_all_close(
+            "p unchanged",
+            &numbers(scene.p()),
+            &components(START_P),
+            0.0,
+        );
+        assert_all_close(
+            "q unchanged",
+            &numbers(scene.q()),
+            &components(START_Q),
+            0.0,
+        );
+        scene.preset("zero-q").map_err(|_| "preset").expect("known");
+        assert!(scene.inverse().is_err(), "0 has no inverse");
+        assert_all_close("p + 0", &numbers(scene.sum()), &components(START_P), 0.0);
+        scene.draw().map_err(|_| "draw").expect("still draws");
+        assert_eq!(
+            AlgebraScene::basis_product(1.0, 2.0)
+                .map_err(|_| "basis")
+                .expect("i j"),
+            "k"
+        );
+    }
+}
