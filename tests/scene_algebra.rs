@@ -590,7 +590,8 @@ fn chart_scale_covers_the_values_with_nice_steps() {
     assert_eq!(nice_step(2.1), 2.5);
     assert_eq!(nice_step(f64::NAN), 1.0);
     assert_eq!(short_number(-60.0), "\u{2212}60");
-    assert_eq!(short_number(0.7071), "0.71");
+    assert_eq!(short_number(0.7049), "0.7");
+    assert_eq!(short_number(1.2345), "1.23");
     assert_eq!(short_number(-0.001), "\u{2212}1.0e\u{2212}3");
     assert_eq!(short_number(-0.0), "0");
 }
