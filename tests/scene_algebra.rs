@@ -56,7 +56,7 @@ fn worked_example_pq_is_minus_60_12_30_24_and_qp_is_minus_60_20_14_32() {
     //   w = 5 - 12 - 21 - 32 = -60, x = 5*2 + 6*1 + 7*4 - 8*3 = 20,
     //   y = 5*3 - 6*4 + 7*1 + 8*2 = 14, z = 5*4 + 6*3 - 7*2 + 8*1 = 32.
     let mut scene = Algebra::default();
-    scene.apply(Preset::WorkedExample);
+    scene.apply(Preset::WorkedExample).expect("a finite preset");
     assert_quat("p", scene.p(), quaternion(1.0, 2.0, 3.0, 4.0), 0.0);
     assert_quat("q", scene.q(), quaternion(5.0, 6.0, 7.0, 8.0), 0.0);
     assert_quat("pq", scene.pq(), quaternion(-60.0, 12.0, 30.0, 24.0), 1e-12);
@@ -75,7 +75,7 @@ fn pq_minus_qp_is_zero_real_part_and_twice_v_cross_v_prime() {
     //   = (3*8 - 4*7, 4*6 - 2*8, 2*7 - 3*6) = (-4, 8, -4), so pq - qp = (0, -8, 16, -8),
     // which is also (-60, 12, 30, 24) - (-60, 20, 14, 32).
     let mut scene = Algebra::default();
-    scene.apply(Preset::WorkedExample);
+    scene.apply(Preset::WorkedExample).expect("a finite preset");
     assert_vec3("v x v'", scene.cross(), DVec3::new(-4.0, 8.0, -4.0), 1e-12);
     assert_quat(
         "pq - qp",
@@ -135,7 +135,7 @@ fn p_plus_q_adds_component_by_component() {
 #[wasm_bindgen_test(unsupported = test)]
 fn ij_is_k_and_ji_is_minus_k_from_the_presets() {
     let mut scene = Algebra::default();
-    scene.apply(Preset::IjIsK);
+    scene.apply(Preset::IjIsK).expect("a finite preset");
     assert_quat("p = i", scene.p(), quaternion(0.0, 1.0, 0.0, 0.0), 0.0);
     assert_quat("q = j", scene.q(), quaternion(0.0, 0.0, 1.0, 0.0), 0.0);
     assert_quat("ij = k", scene.pq(), quaternion(0.0, 0.0, 0.0, 1.0), 0.0);
@@ -145,7 +145,7 @@ fn ij_is_k_and_ji_is_minus_k_from_the_presets() {
         [false, false, false, true],
         "only k differs"
     );
-    scene.apply(Preset::JiIsMinusK);
+    scene.apply(Preset::JiIsMinusK).expect("a finite preset");
     assert_quat("ji = -k", scene.pq(), quaternion(0.0, 0.0, 0.0, -1.0), 0.0);
 }
 
@@ -184,8 +184,8 @@ fn basis_table_follows_i2_j2_k2_ijk_minus_one() {
 #[wasm_bindgen_test(unsupported = test)]
 fn a_quaternion_commutes_with_itself_so_the_commute_preset_marks_nothing() {
     let mut scene = Algebra::default();
-    scene.apply(Preset::WorkedExample);
-    scene.apply(Preset::Commute);
+    scene.apply(Preset::WorkedExample).expect("a finite preset");
+    scene.apply(Preset::Commute).expect("a finite preset");
     assert_quat("q = p", scene.q(), quaternion(1.0, 2.0, 3.0, 4.0), 0.0);
     assert_quat("pq = qp", scene.pq(), scene.qp(), 0.0);
     assert_eq!(scene.differs(), [false; 4]);
@@ -245,7 +245,7 @@ fn left_matrix_of_the_worked_example_is_laid_out_as_in_the_lecture() {
     // P of p = (1, 2, 3, 4): rows [p0 -p1 -p2 -p3], [p1 p0 -p3 p2], [p2 p3 p0 -p1],
     // [p3 -p2 p1 p0].
     let mut scene = Algebra::default();
-    scene.apply(Preset::WorkedExample);
+    scene.apply(Preset::WorkedExample).expect("a finite preset");
     let expected = [
         1.0, -2.0, -3.0, -4.0, //
         2.0, 1.0, -4.0, 3.0, //
@@ -317,7 +317,7 @@ fn inverse_is_conjugate_over_norm_squared_and_q_times_it_is_one() {
 #[wasm_bindgen_test(unsupported = test)]
 fn zero_q_has_no_inverse_but_everything_else_still_shows() {
     let mut scene = Algebra::default();
-    scene.apply(Preset::ZeroQ);
+    scene.apply(Preset::ZeroQ).expect("a finite preset");
     assert_eq!(
         scene.inverse(),
         Err(MathError::ZeroQuaternion {
@@ -346,8 +346,8 @@ fn zero_q_has_no_inverse_but_everything_else_still_shows() {
 #[wasm_bindgen_test(unsupported = test)]
 fn q_to_minus_q_flips_the_sign_of_every_product() {
     let mut scene = Algebra::default();
-    scene.apply(Preset::WorkedExample);
-    scene.apply(Preset::NegateQ);
+    scene.apply(Preset::WorkedExample).expect("a finite preset");
+    scene.apply(Preset::NegateQ).expect("a finite preset");
     assert_quat("-q", scene.q(), quaternion(-5.0, -6.0, -7.0, -8.0), 0.0);
     assert_quat(
         "p(-q) = -(pq)",
@@ -362,7 +362,7 @@ fn q_to_minus_q_flips_the_sign_of_every_product() {
         1e-12,
     );
     assert_close("|-q| = |q|", scene.norm(), 174f64.sqrt(), 1e-12);
-    scene.apply(Preset::NegateQ);
+    scene.apply(Preset::NegateQ).expect("a finite preset");
     assert_quat("-(-q) = q", scene.q(), quaternion(5.0, 6.0, 7.0, 8.0), 0.0);
 }
 
@@ -371,7 +371,9 @@ fn ninety_degrees_about_x_twice_is_i_the_half_turn_about_x() {
     // q = (cos 45deg, sin 45deg, 0, 0); q q = (cos^2 - sin^2, 2 sin cos, 0, 0) = (cos 90deg,
     // sin 90deg, 0, 0) = (0, 1, 0, 0) = i: 180 degrees about x.
     let mut scene = Algebra::default();
-    scene.apply(Preset::QuarterTurnsAboutX);
+    scene
+        .apply(Preset::QuarterTurnsAboutX)
+        .expect("a finite preset");
     let h = std::f64::consts::FRAC_1_SQRT_2;
     assert_quat("p = q", scene.q(), quaternion(h, h, 0.0, 0.0), 1e-15);
     assert_quat("pq = i", scene.pq(), quaternion(0.0, 1.0, 0.0, 0.0), 1e-15);
@@ -381,8 +383,8 @@ fn ninety_degrees_about_x_twice_is_i_the_half_turn_about_x() {
 #[wasm_bindgen_test(unsupported = test)]
 fn reset_returns_to_the_starting_pair() {
     let mut scene = Algebra::default();
-    scene.apply(Preset::WorkedExample);
-    scene.apply(Preset::Reset);
+    scene.apply(Preset::WorkedExample).expect("a finite preset");
+    scene.apply(Preset::Reset).expect("a finite preset");
     assert_eq!(scene, Algebra::default());
 }
 
@@ -443,6 +445,14 @@ fn bad_input_keeps_the_last_good_state() {
         .set_component(Factor::P, 0, 1.0)
         .expect("back to p.w = 1");
     assert_eq!(scene, good, "every refused input left the state as it was");
+
+    // p = q would square a huge p: refused, and nothing changes.
+    scene
+        .set_component(Factor::P, 1, 1e200)
+        .expect("p alone is fine");
+    let huge = scene;
+    assert!(scene.apply(Preset::Commute).is_err(), "pp overflows");
+    assert_eq!(scene, huge);
 }
 
 // ---------------------------------------------------------------- the chart
@@ -485,7 +495,7 @@ fn chart_has_four_labelled_groups_of_four_coloured_bars() {
 #[wasm_bindgen_test(unsupported = test)]
 fn chart_marks_exactly_the_components_where_pq_and_qp_differ() {
     let mut scene = Algebra::default();
-    scene.apply(Preset::IjIsK); // only k differs: ij = k, ji = -k
+    scene.apply(Preset::IjIsK).expect("a finite preset"); // only k differs: ij = k, ji = -k
     let drawn = scene.frame(640.0, 480.0, 1.0);
     let starred: Vec<String> = texts(&drawn)
         .into_iter()
@@ -497,7 +507,7 @@ fn chart_marks_exactly_the_components_where_pq_and_qp_differ() {
     assert_eq!(dashed_bars, 2);
     assert!(texts(&drawn).iter().any(|(t, _, _)| t.contains("differ")));
 
-    scene.apply(Preset::Commute);
+    scene.apply(Preset::Commute).expect("a finite preset");
     let drawn = scene.frame(640.0, 480.0, 1.0);
     assert!(bars(&drawn).iter().all(|d| !d.paint.dashed));
     assert!(texts(&drawn).iter().any(|(t, _, _)| t.contains("commute")));
@@ -507,7 +517,7 @@ fn chart_marks_exactly_the_components_where_pq_and_qp_differ() {
 fn chart_stays_inside_the_viewport_at_every_size_and_emphasis() {
     let mut scene = Algebra::default();
     for preset in [Preset::WorkedExample, Preset::ZeroQ, Preset::IjIsK] {
-        scene.apply(preset);
+        scene.apply(preset).expect("a finite preset");
         for (w, h, e) in [
             (640.0, 480.0, 1.0),
             (320.0, 240.0, 1.0),
@@ -533,7 +543,7 @@ fn chart_stays_inside_the_viewport_at_every_size_and_emphasis() {
 #[wasm_bindgen_test(unsupported = test)]
 fn chart_bar_heights_are_proportional_to_the_components() {
     let mut scene = Algebra::default();
-    scene.apply(Preset::WorkedExample);
+    scene.apply(Preset::WorkedExample).expect("a finite preset");
     let drawn = scene.frame(640.0, 480.0, 1.0);
     // pq = (-60, 12, 30, 24): bar 8 is pq.w, bar 10 is pq.y. Heights are value times one
     // pixel scale, so pq.w / pq.y = -60 / 30 = -2 (screen y grows down).

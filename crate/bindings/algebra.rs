@@ -152,7 +152,8 @@ impl AlgebraScene {
 
     /// Applies a preset: `"ij"` (p = i, q = j), `"ji"`, `"commute"` (q = p),
     /// `"worked-example"` ((1, 2, 3, 4) and (5, 6, 7, 8)), `"negate-q"` (q to -q), `"zero-q"`,
-    /// `"quarter-turns-x"` (p = q = 90 degrees about x), `"reset"`. Throws for another name.
+    /// `"quarter-turns-x"` (p = q = 90 degrees about x), `"reset"`. Throws for another name, or
+    /// when `"commute"` would overflow (a huge `p` times itself); the state then stays.
     pub fn preset(&mut self, name: &str) -> Result<(), JsError> {
         let preset = Preset::parse(name).ok_or_else(|| {
             let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();
@@ -162,13 +163,14 @@ impl AlgebraScene {
                 names.join(", ")
             ))
         })?;
-        self.algebra.apply(preset);
-        Ok(())
+        self.algebra.apply(preset).map_err(js)
     }
 
-    /// Back to `p = (1, 1, 2, 0)`, `q = (2, 0, 1, 1)`.
+    /// Back to `p = (1, 1, 2, 0)`, `q = (2, 0, 1, 1)`; the chart's component order stays.
     pub fn reset(&mut self) {
-        self.algebra.apply(Preset::Reset);
+        let order = self.algebra.order();
+        self.algebra = Algebra::default();
+        self.algebra.set_order(order);
     }
 
     /// `p` as `[w, x, y, z]`.

@@ -277,10 +277,11 @@ impl Algebra {
         }
     }
 
-    /// Applies a preset. Never fails: every preset is a finite state (`q -> -q` of a finite `q`
-    /// is finite, and the products only change sign).
-    pub fn apply(&mut self, preset: Preset) {
-        let quarter_x = rotation_axis(DVec3::X, std::f64::consts::FRAC_PI_2).unwrap_or(quat::I);
+    /// Applies a preset. Errors (the state stays as it was): only [`Preset::Commute`] can fail,
+    /// when `p` is so large that `pp` overflows; every other preset keeps or shrinks the
+    /// magnitudes of finite input.
+    pub fn apply(&mut self, preset: Preset) -> MathResult<()> {
+        let quarter_x = rotation_axis(DVec3::X, std::f64::consts::FRAC_PI_2)?;
         let (p, q) = match preset {
             Preset::IjIsK => (quat::I, quat::J),
             Preset::JiIsMinusK => (quat::J, quat::I),
@@ -294,11 +295,7 @@ impl Algebra {
             Preset::QuarterTurnsAboutX => (quarter_x, quarter_x),
             Preset::Reset => (START_P, START_Q),
         };
-        // Every preset is finite and cannot overflow (`-q` and `q = p` keep the magnitudes).
-        if self.set_both(p, q).is_err() {
-            self.p = START_P;
-            self.q = START_Q;
-        }
+        self.set_both(p, q)
     }
 
     /// `p + q = [s + s', v + v']`.
