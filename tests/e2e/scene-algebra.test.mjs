@@ -198,7 +198,7 @@ describe('scene 2: quaternion algebra', () => {
       await sleep(150);
       const lecture = await canvasStats(page);
       assert.ok((await changed(page, normal, lecture)) > 0.01, 'lecture-hall mode redraws the chart larger');
-      await screenshot(page, 'algebra-lecture');
+      await screenshot(page, 'algebra-lecture-xyzw');
       await page.evaluate(() => localStorage.clear());
       await assertNoProblems(page, problems, 'settings');
     } finally {
