@@ -58,6 +58,7 @@ function step(delta) {
   const next = SCENES[Math.min(SCENES.length - 1, Math.max(0, index + delta))];
   if (next && next !== current?.scene) {
     location.hash = next.id;
+    route(); // at once, not on the later hashchange event (which then finds the scene mounted)
     root.querySelector('.scene-title')?.focus({ preventScroll: true });
   }
 }
