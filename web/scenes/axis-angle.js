@@ -1,14 +1,22 @@
-// Scene 3, axis-angle rotation: a cube with labelled body axes turning about a chosen axis,
-// with q = (cos(theta/2), v sin(theta/2)) and its numbers.
+// Scene 3, axis-angle rotation: q = (cos θ/2, v sin θ/2) turns a cube with labelled body axes
+// about the axis v; a point p goes to its image q p q⁻¹ along an arc about the axis; the
+// lecture's axis-angle matrix and R_q are shown side by side (they are equal). The axis is set
+// by dragging on the sphere gizmo (bottom right of the canvas) or by typing; dragging elsewhere
+// orbits the camera. All the numbers come from the WASM core (AxisAngleScene).
 import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
 import { fitCanvas, animationLoop, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
-import { fmt, formatAngle, formatQuaternion, formatVector, orderLabel } from '../lib/format.js';
-import { renderFormula, texNumber } from '../lib/formula.js';
+import { formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } from '../lib/format.js';
+import { renderFormula, texNumber, texMatrix } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
+import { texAngle, texScientific, rowsOf, scientific } from '../lib/axis-angle-tex.js';
 
 const ORBIT_PER_PIXEL = 0.01;
+const TAU = 2 * Math.PI;
+const DEFAULT_AXIS = [1, 1, 0];
+const DEFAULT_POINT = [1, 0, 0];
+const READOUT_INTERVAL_MS = 250;
 
 export default {
   id: 'axis-angle',
@@ -17,108 +25,221 @@ export default {
   mount(root, { core, settings }) {
     const ui = sceneLayout(root, {
       title: 'Axis-angle rotation',
-      intro: 'A rotation by the angle θ about the unit axis v is the unit quaternion q = (cos θ/2, v sin θ/2). Drag the picture to orbit the camera.',
-      canvasLabel: 'A cube with its body axes x (red), y (green) and z (blue), turning about the rotation axis (yellow).',
+      intro:
+        'A rotation by the angle θ about the unit axis v is the unit quaternion q = (cos θ/2, v sin θ/2); it takes a point p to q p q⁻¹. Drag the sphere (bottom right) to aim the axis, drag elsewhere to orbit the camera.',
+      canvasLabel:
+        'A cube with its body axes x (red), y (green) and z (blue), turned about the rotation axis v (yellow, arrow at +v). The point p (magenta dot, labelled p) and its image q p q⁻¹ (cyan dot, labelled) lie on a circle about the axis; the cyan arc with an arrow is the path swept as θ grows from 0. Bottom right: a sphere gizmo showing the axis v as a yellow handle; drag on it to aim the axis.',
     });
-    const scene = new core.SpinScene(ui.ctx, 1, 1, 1);
+    const scene = new core.AxisAngleScene(ui.ctx, 1, 1, 1);
     const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
       scene.resize(w, h, dpr);
       scene.draw();
     });
     scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
     scene.setEmphasis(emphasis());
+    root.classList.add('aa-scene');
 
-    const axis = [1, 1, 0];
+    // The two matrices side by side, under the picture (where there is room for them).
+    const matrixM = el('div', { class: 'aa-matrix', 'aria-label': 'The axis-angle matrix M(v, θ)' });
+    const matrixR = el('div', { class: 'aa-matrix', 'aria-label': 'The quaternion rotation matrix R_q' });
+    const matrixDiff = el('div', { class: 'aa-matrix-diff', 'aria-label': 'The largest difference between them' });
+    const matrices = el('div', { class: 'formula aa-matrices', role: 'group', 'aria-label': 'The axis-angle matrix and R_q side by side' }, matrixM, matrixR, matrixDiff);
+    ui.canvasBox.after(matrices);
+
     const showMessage = (text) => setText(ui.message, text);
-    const applyAxis = () => {
-      scene.setAxis(axis[0], axis[1], axis[2]);
-      showMessage('');
-      refresh();
-    };
-    const fields = ['x', 'y', 'z'].map((name, i) =>
-      numberField({
-        label: `axis ${name}`,
-        name: `axis-${name}`,
-        value: axis[i],
-        onValue: (v) => {
-          const before = axis[i];
-          axis[i] = v;
-          try {
-            applyAxis();
-          } catch (err) {
-            axis[i] = before; // keep the last good axis
-            throw err;
-          }
-        },
-      }),
-    );
-    const speed = slider({
-      label: 'Angular speed (rad/s)',
-      name: 'speed',
-      min: -3,
-      max: 3,
-      step: 0.1,
-      value: 0.8,
-      format: (v) => `${fmt(v, 1)} rad/s`,
-      onValue: (v) => scene.setSpeed(v),
-    });
-    const play = button('Pause', () => loop.toggle(), { class: 'primary', 'aria-pressed': 'false' });
-    const reset = button('Reset', () => {
-      scene.setAngle(0);
-      scene.resetCamera();
-      refresh();
-    });
-    ui.controls.append(el('div', { class: 'field-row' }, fields.map((f) => f.element)), speed.element, el('div', { class: 'buttons' }, play, reset));
 
-    const preset = (label, a, angle) =>
-      button(label, () => {
-        a.forEach((v, i) => {
-          axis[i] = v;
-          fields[i].set(v);
-        });
-        try {
-          applyAxis();
-          scene.setAngle(angle);
-          loop.pause();
-          refresh();
-        } catch (err) {
-          showMessage(errorText(err));
-        }
+    // ---- the axis v and the point p: typed, last good values kept ----
+    const typedAxis = [...DEFAULT_AXIS];
+    const typedPoint = [...DEFAULT_POINT];
+    const vectorFields = (what, name, typed, apply) =>
+      ['x', 'y', 'z'].map((c, i) =>
+        numberField({
+          label: `${what} ${c}`,
+          name: `${name}-${c}`,
+          value: typed[i],
+          onValue: (v) => {
+            const before = typed[i];
+            typed[i] = v;
+            try {
+              apply(typed);
+            } catch (err) {
+              typed[i] = before; // keep the last good vector
+              throw err;
+            }
+            // The other fields show the values in use again (a refused entry there is dropped).
+            fields[name].forEach((f, j) => {
+              if (j !== i && f.input.getAttribute('aria-invalid') === 'true') f.set(typed[j]);
+            });
+            showMessage('');
+            refresh();
+          },
+        }),
+      );
+    const fields = {};
+    fields.axis = vectorFields('axis', 'axis', typedAxis, (a) => scene.setAxis(a[0], a[1], a[2]));
+    fields.point = vectorFields('point', 'point', typedPoint, (p) => scene.setPoint(p[0], p[1], p[2]));
+    const showAxisInFields = () => {
+      const a = scene.axis();
+      a.forEach((v, i) => {
+        typedAxis[i] = Number(v.toFixed(4));
+        fields.axis[i].set(v);
       });
-    ui.presets.append(preset('90° about x', [1, 0, 0], Math.PI / 2), preset('120° about (1, 1, 1)', [1, 1, 1], (2 * Math.PI) / 3), preset('180° about y', [0, 1, 0], Math.PI));
+    };
 
+    // ---- the angle θ: a slider over one turn and a field in the chosen unit ----
+    const angleSlider = slider({
+      label: 'Angle θ (slider: one turn, 0 to 2π)',
+      name: 'angle-slider',
+      min: 0,
+      max: TAU,
+      step: 'any',
+      value: 0,
+      format: (v) => formatAngle(v),
+      onValue: (v) => {
+        loop.pause();
+        scene.setAngle(v);
+        showAngleInField();
+        showMessage('');
+        refresh();
+      },
+    });
+    const angleField = numberField({
+      label: 'angle θ typed',
+      name: 'angle',
+      unit: settings.get().angleUnit,
+      value: 0,
+      onValue: (v) => {
+        loop.pause();
+        scene.setAngle(fromUnit(v));
+        angleSlider.set(scene.turnAngle);
+        showMessage('');
+        refresh();
+      },
+    });
+    const angleUnit = angleField.element.querySelector('.unit');
+    const showAngleInField = () => {
+      if (document.activeElement !== angleField.input) angleField.set(toUnit(scene.angle), 4);
+    };
+    const showAngle = () => {
+      showAngleInField();
+      if (document.activeElement !== angleSlider.input) angleSlider.set(scene.turnAngle);
+    };
+
+    const play = button('Pause', () => loop.toggle(), { class: 'primary', 'data-action': 'play' });
+    const reset = button(
+      'Reset',
+      () => {
+        scene.reset();
+        showAngle();
+        showMessage('');
+        refresh();
+      },
+      { 'data-action': 'reset', title: 'Angle 0 and the starting camera' },
+    );
+    const group = (legend, ...children) => el('fieldset', { class: 'aa-group' }, el('legend', {}, legend), ...children);
+    ui.controls.append(
+      group('Rotation axis v (any length, normalized)', el('div', { class: 'field-row' }, fields.axis.map((f) => f.element))),
+      angleSlider.element,
+      angleField.element,
+      group('Point p (rotated to q p q⁻¹)', el('div', { class: 'field-row' }, fields.point.map((f) => f.element))),
+      el('div', { class: 'buttons' }, play, reset),
+    );
+
+    // ---- presets: the classic cases ----
+    const preset = (label, name, run) =>
+      button(
+        label,
+        () => {
+          loop.pause();
+          try {
+            run();
+            showMessage('');
+          } catch (err) {
+            showMessage(errorText(err));
+          }
+          showAngle();
+          refresh();
+        },
+        { 'data-preset': name },
+      );
+    const aboutAxis = (axis, angle) => () => {
+      scene.setAxis(axis[0], axis[1], axis[2]);
+      axis.forEach((v, i) => {
+        typedAxis[i] = v;
+        fields.axis[i].set(v);
+      });
+      scene.setAngle(angle);
+    };
+    ui.presets.append(
+      preset('90° about x', 'x90', aboutAxis([1, 0, 0], Math.PI / 2)),
+      preset('120° about (1, 1, 1)', 'diag120', aboutAxis([1, 1, 1], TAU / 3)),
+      preset('180° about y', 'y180', aboutAxis([0, 1, 0], Math.PI)),
+      preset('q → −q (θ + 2π)', 'negate', () => scene.setAngle(scene.angle + TAU)),
+    );
+
+    // ---- readouts ----
     const out = {
       angle: readoutRow(ui.readout, 'angle θ'),
+      axis: readoutRow(ui.readout, 'axis v'),
       q: readoutRow(ui.readout, 'q'),
-      axisAngle: readoutRow(ui.readout, 'axis, angle'),
+      opposite: readoutRow(ui.readout, '−q = q(θ ± 2π)'),
+      point: readoutRow(ui.readout, 'point p'),
+      image: readoutRow(ui.readout, 'image q p q⁻¹'),
+      difference: readoutRow(ui.readout, 'max |M − R_q|'),
+      back: readoutRow(ui.readout, 'axis, angle from q'),
     };
 
-    let lastReadout = -Infinity;
     function refresh({ draw = true } = {}) {
       if (draw) scene.draw();
-      const q = scene.orientation();
-      try {
-        const parts = q.toArray();
-        const [ax, ay, az, a] = q.toAxisAngle();
-        const theta = scene.angle;
-        setText(out.angle, formatAngle(theta));
-        setText(out.q, `${orderLabel()} = ${formatQuaternion(parts)}`);
-        setText(out.axisAngle, `${formatVector([ax, ay, az])}, ${formatAngle(a)}`);
-        renderFormula(
-          ui.formula,
-          `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{v}\\sin\\tfrac{\\theta}{2}\\right) = (${parts.map((v) => texNumber(v)).join(',\\ ')})`,
-        );
-      } finally {
-        q.free();
-      }
+      const theta = scene.angle;
+      const turn = scene.turnAngle;
+      const q = scene.quaternion();
+      const opposite = scene.opposite();
+      const axis = scene.axis();
+      const point = scene.point();
+      const image = scene.image();
+      const [bx, by, bz, backAngle] = scene.axisAngleBack();
+      const difference = scene.largestDifference;
+      const second = scene.secondTurn;
+
+      setText(out.angle, second ? `${formatAngle(theta)} = ${formatAngle(turn)} + one full turn (second turn: q is negated)` : formatAngle(theta));
+      setText(out.axis, formatVector(axis));
+      setText(out.q, `${orderLabel()} = ${formatQuaternion(q)}`);
+      setText(out.opposite, `${formatQuaternion(opposite)}, the same rotation`);
+      setText(out.point, formatVector(point));
+      setText(out.image, formatVector(image));
+      setText(out.difference, scientific(difference));
+      setText(out.back, `${formatVector([bx, by, bz])}, ${formatAngle(backAngle)}`);
+
+      const unit = settings.get().angleUnit;
+      const half = texAngle(theta / 2, unit);
+      const list = (values) => `(${Array.from(values, (v) => texNumber(v)).join(',\\ ')})`;
+      renderFormula(
+        ui.formula,
+        [
+          '\\begin{gathered}',
+          'q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{v}\\sin\\tfrac{\\theta}{2}\\right)',
+          `\\\\ \\tfrac{\\theta}{2} = ${half},\\quad \\mathbf{v} = ${list(axis)}`,
+          `\\\\ q = ${list(q)}`,
+          `\\\\ q\\,p\\,q^{-1} = ${list(image)}`,
+          '\\end{gathered}',
+        ].join(' '),
+      );
+      const captioned = (caption, values) => `\\begin{gathered} ${caption} \\\\ ${texMatrix(rowsOf(values), 3, 'pmatrix')} \\end{gathered}`;
+      renderFormula(matrixM, captioned('\\text{axis-angle } M(\\mathbf{v}, \\theta)', scene.axisAngleMatrix()));
+      renderFormula(matrixR, captioned('R_q', scene.rotationQuaternionMatrix()));
+      renderFormula(matrixDiff, `\\max_{i,j} \\left|M_{ij} - (R_q)_{ij}\\right| = ${texScientific(difference)}`);
     }
 
+    // ---- Play: the angle grows, the image sweeps its arc ----
+    let lastReadout = -Infinity;
     const loop = animationLoop(
       (dt) => {
         scene.frame(dt);
         const now = performance.now();
-        if (now - lastReadout > 250) {
+        if (now - lastReadout > READOUT_INTERVAL_MS) {
           lastReadout = now;
+          showAngle();
           refresh({ draw: false });
         }
       },
@@ -126,27 +247,67 @@ export default {
         onError: showMessage,
         onChange: (playing) => {
           play.textContent = playing ? 'Pause' : 'Play';
-          play.setAttribute('aria-pressed', String(!playing));
-          if (!playing) refresh();
+          if (!playing) {
+            showAngle();
+            refresh();
+          }
         },
       },
     );
     play.textContent = loop.playing ? 'Pause' : 'Play';
 
-    const stopDrag = onDrag(ui.canvas, (dx, dy) => {
-      scene.orbit(-dx * ORBIT_PER_PIXEL, dy * ORBIT_PER_PIXEL);
-      if (!loop.playing) scene.draw();
-    });
+    // ---- dragging: on the gizmo it aims the axis, elsewhere it orbits the camera ----
+    const local = (e) => {
+      const rect = ui.canvas.getBoundingClientRect();
+      return [e.clientX - rect.left, e.clientY - rect.top];
+    };
+    let dragMode = 'orbit';
+    const aimAxis = (e) => {
+      const [x, y] = local(e);
+      if (scene.pointAxisAt(x, y)) {
+        showAxisInFields();
+        showMessage('');
+        refresh();
+      }
+    };
+    const stopDrag = onDrag(
+      ui.canvas,
+      (dx, dy, e) => {
+        if (dragMode === 'axis') {
+          aimAxis(e);
+        } else {
+          scene.orbit(-dx * ORBIT_PER_PIXEL, dy * ORBIT_PER_PIXEL);
+          if (!loop.playing) refresh();
+        }
+      },
+      {
+        onStart: (e) => {
+          const [x, y] = local(e);
+          dragMode = scene.gizmoContains(x, y) ? 'axis' : 'orbit';
+          if (dragMode === 'axis') aimAxis(e);
+        },
+      },
+    );
+    const hover = (e) => {
+      const [x, y] = local(e);
+      ui.canvas.classList.toggle('aa-on-gizmo', scene.gizmoContains(x, y));
+    };
+    ui.canvas.addEventListener('pointermove', hover);
     const KEYS = { ArrowLeft: [1, 0], ArrowRight: [-1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
-    ui.canvas.addEventListener('keydown', (e) => {
+    const onKey = (e) => {
       const k = KEYS[e.key];
       if (!k) return;
       e.preventDefault();
       scene.orbit(k[0] * 0.1, k[1] * 0.1);
-      if (!loop.playing) scene.draw();
-    });
-    const unsubscribe = settings.subscribe(() => {
-      scene.setEmphasis(emphasis());
+      if (!loop.playing) refresh();
+    };
+    ui.canvas.addEventListener('keydown', onKey);
+
+    const unsubscribe = settings.subscribe((s) => {
+      scene.setEmphasis(emphasis(s));
+      setText(angleUnit, ` (${s.angleUnit})`);
+      angleField.set(toUnit(scene.angle), 4);
+      angleSlider.set(scene.turnAngle);
       refresh();
     });
     refresh();
@@ -154,12 +315,17 @@ export default {
     return {
       /** One update and draw, for measuring the frame time. */
       frame: () => scene.frame(1 / 60),
+      /** For the tests: the sphere gizmo on the canvas, [centerX, centerY, radius] in CSS px. */
+      gizmo: () => Array.from(scene.gizmo()),
       unmount() {
         loop.destroy();
         stopDrag();
+        ui.canvas.removeEventListener('pointermove', hover);
+        ui.canvas.removeEventListener('keydown', onKey);
         unsubscribe();
         fit.destroy();
         scene.free();
+        root.classList.remove('aa-scene');
       },
     };
   },
