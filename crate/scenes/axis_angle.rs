@@ -412,7 +412,12 @@ impl AxisAngle {
                 continue;
             }
             let p = project(at);
-            let dot_radius = if text == "p" && !same_place { 6.5 } else { 5.5 } * e;
+            // Where the two coincide (theta = 0, or p on the axis), p is a ring around its image.
+            let dot_radius = match (text == "p", same_place) {
+                (true, true) => 9.0,
+                (true, false) => 6.5,
+                _ => 5.5,
+            } * e;
             drawn.push(Drawn {
                 depth: p.depth - 3e-3,
                 shape: Shape::Circle {
@@ -550,15 +555,17 @@ impl AxisAngle {
         );
         name.paint = name.paint.with_stroke(BACKGROUND, 1.0, 4.0);
         out.push(name);
-        let caption = Drawn::text(
-            GIZMO_DEPTH - 10.0,
-            [g.center[0], g.center[1] - g.radius - 11.0 * e],
-            "drag: axis v",
-            12.0,
-            [176, 186, 206],
-            Align::Center,
-        );
-        out.push(caption);
+        // A caption, where the canvas has room for it above the gizmo.
+        if height >= 300.0 && width >= 360.0 {
+            out.push(Drawn::text(
+                GIZMO_DEPTH - 10.0,
+                [g.center[0], g.center[1] - g.radius - 11.0 * e],
+                "drag: axis v",
+                12.0,
+                [176, 186, 206],
+                Align::Center,
+            ));
+        }
         out
     }
 }

@@ -219,7 +219,8 @@ export default {
         [
           '\\begin{gathered}',
           'q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{v}\\sin\\tfrac{\\theta}{2}\\right)',
-          `\\\\ \\tfrac{\\theta}{2} = ${half},\\quad \\mathbf{v} = ${list(axis)}`,
+          `\\\\ \\tfrac{\\theta}{2} = ${half}`,
+          `\\\\ \\mathbf{v} = ${list(axis)}`,
           `\\\\ q = ${list(q)}`,
           `\\\\ q\\,p\\,q^{-1} = ${list(image)}`,
           '\\end{gathered}',
@@ -228,7 +229,7 @@ export default {
       const captioned = (caption, values) => `\\begin{gathered} ${caption} \\\\ ${texMatrix(rowsOf(values), 3, 'pmatrix')} \\end{gathered}`;
       renderFormula(matrixM, captioned('\\text{axis-angle } M(\\mathbf{v}, \\theta)', scene.axisAngleMatrix()));
       renderFormula(matrixR, captioned('R_q', scene.rotationQuaternionMatrix()));
-      renderFormula(matrixDiff, `\\max_{i,j} \\left|M_{ij} - (R_q)_{ij}\\right| = ${texScientific(difference)}`);
+      renderFormula(matrixDiff, `\\max \\left|M - R_q\\right| = ${texScientific(difference)}`);
     }
 
     // ---- Play: the angle grows, the image sweeps its arc ----
