@@ -44,6 +44,9 @@ const CIRCLE_PIECES: usize = 64;
 const GIZMO_SLACK: f64 = 1.15;
 /// Depth of the gizmo layer: far in front of the 3D scene (depths there are about 2 to 10).
 const GIZMO_DEPTH: f64 = -1000.0;
+/// How much nearer than their depth the dots (and their labels) are sorted: more than half a
+/// piece of the orbit circle, so a piece ending at a dot never covers it.
+const DOT_BIAS: f64 = 0.08;
 
 /// The sphere gizmo that sets the axis: a disc of `radius` CSS pixels around `center`, showing
 /// the unit sphere as the camera sees it (orthographically).
@@ -392,9 +395,14 @@ impl AxisAngle {
         if sweep > 0.15 && radius > 1e-9 && visible(image) {
             let before = project(self.image_at(sweep - 0.08));
             let at = project(image);
-            if let Some(head) = arrowhead([before.x, before.y], [at.x, at.y], 11.0 * e) {
+            // The tip touches the dot's rim rather than hiding under it.
+            let (dx, dy) = (at.x - before.x, at.y - before.y);
+            let length = dx.hypot(dy).max(1e-9);
+            let inset = (6.5 * e / length).min(0.5);
+            let tip = [at.x - dx * inset, at.y - dy * inset];
+            if let Some(head) = arrowhead([before.x, before.y], tip, 11.0 * e) {
                 drawn.push(Drawn {
-                    depth: at.depth - 1.5e-3,
+                    depth: at.depth - DOT_BIAS + 1e-3,
                     shape: head,
                     paint: Paint::fill(IMAGE_COLOR, 1.0),
                 });
@@ -419,7 +427,7 @@ impl AxisAngle {
                 _ => 5.5,
             } * e;
             drawn.push(Drawn {
-                depth: p.depth - 3e-3,
+                depth: p.depth - DOT_BIAS,
                 shape: Shape::Circle {
                     center: [p.x, p.y],
                     radius: dot_radius,
@@ -434,7 +442,7 @@ impl AxisAngle {
                 (p.x + 11.0 * e, Align::Left)
             };
             let mut text = Drawn::text(
-                p.depth - 6e-3,
+                p.depth - DOT_BIAS - 3e-3,
                 [x, p.y - 12.0 * e + dy],
                 text,
                 17.0,
@@ -455,8 +463,17 @@ impl AxisAngle {
     fn gizmo_drawn(&self, width: f64, height: f64, e: f64) -> Vec<Drawn> {
         let g = gizmo(width, height);
         let view = |p: DVec3| self.camera.to_view(p);
-        // Larger depth is farther: the back of the sphere (view z < 0) before the disc.
-        let depth = |v: DVec3| GIZMO_DEPTH - v.z;
+        // Layers (larger depth is drawn first): the back half of the sphere (view z < 0), the
+        // disc, then the front half; within a half, the great circles, the world axes, and the
+        // axis v with its handle and label on top. A layer per kind, not a depth per piece, so
+        // a circle through the handle never covers it.
+        let depth = |front: bool, rank: f64| {
+            if front {
+                GIZMO_DEPTH - 1.0 - rank
+            } else {
+                GIZMO_DEPTH + 1.0 - 0.1 * rank
+            }
+        };
         let mut out = vec![Drawn {
             depth: GIZMO_DEPTH,
             shape: Shape::Circle {
@@ -477,7 +494,7 @@ impl AxisAngle {
                 let mid = 0.5 * (a + b);
                 let alpha = if mid.z >= 0.0 { 0.45 } else { 0.16 };
                 out.push(Drawn {
-                    depth: depth(mid),
+                    depth: depth(mid.z >= 0.0, 0.0),
                     shape: Shape::Polyline {
                         points: vec![g.screen(a), g.screen(b)],
                     },
@@ -495,9 +512,11 @@ impl AxisAngle {
             (DVec3::Z, Z_COLOR, "z"),
         ] {
             let end = view(axis);
-            let alpha = if end.z >= -0.05 { 1.0 } else { 0.45 };
+            let front = end.z >= -0.05;
+            let alpha = if front { 1.0 } else { 0.45 };
+            // Nearer axes over farther ones: rank by z in (-1, 1).
             out.push(Drawn {
-                depth: depth(0.5 * end),
+                depth: depth(front, 1.5 + 0.1 * end.z),
                 shape: Shape::Polyline {
                     points: vec![g.center, g.screen(end * 0.92)],
                 },
@@ -508,7 +527,7 @@ impl AxisAngle {
                 },
             });
             let mut name = Drawn::text(
-                depth(end) - 1e-3,
+                depth(front, 2.0),
                 g.screen(end * 1.12),
                 text,
                 12.0,
@@ -523,7 +542,7 @@ impl AxisAngle {
         let a = view(self.axis);
         let front = a.z >= 0.0;
         out.push(Drawn {
-            depth: depth(0.5 * a) - 2e-3,
+            depth: depth(front, 3.0),
             shape: Shape::Polyline {
                 points: vec![g.center, g.screen(a)],
             },
@@ -534,7 +553,7 @@ impl AxisAngle {
             },
         });
         out.push(Drawn {
-            depth: depth(a) - 3e-3,
+            depth: depth(front, 3.1),
             shape: Shape::Circle {
                 center: g.screen(a),
                 radius: 6.0 * e,
@@ -546,7 +565,7 @@ impl AxisAngle {
             },
         });
         let mut name = Drawn::text(
-            depth(a) - 4e-3,
+            depth(front, 3.2),
             [g.screen(a)[0] + 12.0 * e, g.screen(a)[1] - 10.0 * e],
             "v",
             15.0,
