@@ -343,12 +343,19 @@ describe('axis-angle scene', () => {
       await sleep(300);
       assert.equal(await changed(page, a, await canvasStats(page)), 0, 'reduced motion: nothing moves until Play');
       await preset(page, 'diag120');
-      await page.evaluate(() => document.activeElement?.blur());
+      await typePoint(page, [1, 0.5, -0.5]);
+      await page.evaluate(() => {
+        document.activeElement?.blur();
+        window.scrollTo(0, 0);
+      });
       await screenshot(page, 'axis-angle-light');
       await page.emulateMedia({ colorScheme: 'dark' });
       await screenshot(page, 'axis-angle');
       await page.click('#lecture-toggle');
-      await page.evaluate(() => document.activeElement?.blur());
+      await page.evaluate(() => {
+        document.activeElement?.blur();
+        window.scrollTo(0, 0);
+      });
       await sleep(100);
       await screenshot(page, 'axis-angle-lecture');
       await page.click('#lecture-toggle');
