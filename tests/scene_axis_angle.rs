@@ -437,7 +437,7 @@ fn the_gizmo_is_drawn_in_front_of_the_scene_with_the_axis_handle_where_the_axis_
     let deepest_scene = drawn
         .iter()
         .map(|d| d.depth)
-        .filter(|d| *d > -500.0)
+        .filter(|d| *d > -100.0) // the 3D scene, without the labels laid over it
         .fold(f64::INFINITY, f64::min);
     assert!(
         handles[0].depth < deepest_scene,

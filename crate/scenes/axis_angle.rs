@@ -47,6 +47,8 @@ const GIZMO_DEPTH: f64 = -1000.0;
 /// How much nearer than their depth the dots (and their labels) are sorted: more than half a
 /// piece of the orbit circle, so a piece ending at a dot never covers it.
 const DOT_BIAS: f64 = 0.08;
+/// Depth of the labels "p" and "q p q⁻¹": in front of the 3D scene, behind the gizmo.
+const LABEL_DEPTH: f64 = -500.0;
 
 /// The sphere gizmo that sets the axis: a disc of `radius` CSS pixels around `center`, showing
 /// the unit sphere as the camera sees it (orthographically).
@@ -442,7 +444,8 @@ impl AxisAngle {
                 (p.x + 11.0 * e, Align::Left)
             };
             let mut text = Drawn::text(
-                p.depth - DOT_BIAS - 3e-3,
+                // Over the whole 3D scene, so a label stays readable behind the cube.
+                LABEL_DEPTH + 1e-3 * p.depth,
                 [x, p.y - 12.0 * e + dy],
                 text,
                 17.0,
