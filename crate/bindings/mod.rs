@@ -15,6 +15,7 @@
 
 pub mod algebra;
 mod api;
+pub mod axis_angle;
 pub mod spin;
 pub mod surface;
 
@@ -22,4 +23,5 @@ pub use algebra::AlgebraScene;
 pub use api::*;
 #[allow(unused_imports)]
 pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, vector};
+pub use axis_angle::AxisAngleScene;
 pub use spin::SpinScene;

@@ -3,3 +3,4 @@
 //! ([`crate::picture`]). No web types here, so every scene is tested natively too; the scene
 //! classes in [`crate::bindings`] wrap these for JavaScript.
 pub mod algebra;
+pub mod axis_angle;
