@@ -1,0 +1,863 @@
+//! Scene 6, gimbal lock: three nested rings driven by Euler angles, the lock at a middle angle of
+//! +-90 degrees (Tait-Bryan orders) where the first and third rings turn about the same axis, the
+//! same orientation as a quaternion, and Euler-angle interpolation beside slerp.
+//!
+//! The rings follow the order. For the intrinsic order `"ABC"` with angles `(a, b, c)` the
+//! orientation is `q = q_A(a) q_B(b) q_C(c)`: the outer ring turns by `a` about the fixed world
+//! axis A, the middle ring by `b` about B carried by the outer ring, the inner ring by `c` about C
+//! carried by both, and the object sits in the inner ring. The extrinsic order `"ABCEx"` is the
+//! intrinsic `"CBA"` with the angles reversed, `q = q_C(c) q_B(b) q_A(a)`: its outer ring turns by
+//! `c`, its inner ring by `a`. Each ring is drawn in the plane perpendicular to the axis it turns
+//! about, in that axis's colour, so at the lock the outer and inner rings become coplanar.
+//!
+//! Angles in radians, kept in (-pi, pi]; right-handed, y up; column vectors; components
+//! (w, x, y, z). Pure math: no web types, tested natively and in the browser.
+
+use std::f64::consts::{PI, TAU};
+
+use glam::{DQuat, DVec3};
+
+use crate::error::{finite, MathResult};
+use crate::euler::{from_euler, to_euler, EulerAngles, EulerOrder, GIMBAL_LOCK_TOLERANCE};
+use crate::interpolation::{slerp, Path};
+use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape, BACKGROUND};
+use crate::quaternion::{conjugate, hamilton_product, rotate_vector};
+use crate::rotation::{elementary, rotation_axis, to_axis_angle};
+use crate::scene::{
+    check_viewport, lighten, shaded, Camera, BACK_FACE_ALPHA, FRONT_FACE_ALPHA,
+    ROTATION_AXIS_COLOR, X_COLOR, Y_COLOR, Z_COLOR,
+};
+
+/// Radii of the outer, middle and inner ring, in world units.
+pub const RING_RADII: [f64; 3] = [1.9, 1.6, 1.3];
+/// How far from the lock still counts as "near" it: 5 degrees, in radians.
+pub const NEAR_LOCK: f64 = 5.0 * PI / 180.0;
+/// Interpolation speed while playing, in units of t per second (a sweep takes 4 s).
+pub const PLAY_SPEED: f64 = 0.25;
+/// The default size of a "turn by a quaternion": 10 degrees, in radians.
+pub const QUATERNION_TURN: f64 = 10.0 * PI / 180.0;
+
+/// Half the side of the object (a cube) in the inner ring.
+const CUBE_HALF: f64 = 0.45;
+/// Half the length of the stand the outer ring turns on.
+const STAND: f64 = 2.3;
+/// The radius at which the tips of the body axes are traced for the interpolation.
+const TRACE_RADIUS: f64 = 1.05;
+/// Pieces per ring; each sorts on its own, so rings pass in front of and behind each other.
+const RING_SEGMENTS: usize = 72;
+/// Samples of each interpolation path.
+const PATH_SAMPLES: usize = 48;
+
+/// The colour of the Euler-angle interpolation (orange).
+pub const EULER_COLOR: Rgb = [255, 150, 60];
+/// The colour of slerp (cyan).
+pub const SLERP_COLOR: Rgb = [90, 215, 250];
+
+/// The colour of the coordinate axis `axis` (0 = x red, 1 = y green, 2 = z blue).
+pub fn axis_color(axis: usize) -> Rgb {
+    [X_COLOR, Y_COLOR, Z_COLOR][axis.min(2)]
+}
+
+const AXIS_NAMES: [&str; 3] = ["X", "Y", "Z"];
+const ANGLE_NAMES: [&str; 3] = ["a", "b", "c"];
+const RING_NAMES: [&str; 3] = ["outer", "middle", "inner"];
+
+fn unit(axis: usize) -> DVec3 {
+    [DVec3::X, DVec3::Y, DVec3::Z][axis.min(2)]
+}
+
+/// `angle` in (-pi, pi].
+pub fn wrap_angle(angle: f64) -> f64 {
+    let r = angle.rem_euclid(TAU);
+    if r > PI {
+        r - TAU
+    } else {
+        r
+    }
+}
+
+/// How close a pose is to gimbal lock.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Lock {
+    /// The three rings turn about three independent axes.
+    Free,
+    /// Within [`NEAR_LOCK`] of the lock: the first and third axes are almost parallel.
+    Near,
+    /// At the lock (within the core's [`GIMBAL_LOCK_TOLERANCE`]): one degree of freedom is lost.
+    Locked,
+}
+
+/// The three rings of a pose, outer to inner.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rings {
+    /// The coordinate axis each ring turns about in its own frame (0 = x, 1 = y, 2 = z).
+    pub axes: [usize; 3],
+    /// Which Euler angle (0 = a, 1 = b, 2 = c) drives each ring.
+    pub angle_of: [usize; 3],
+    /// The orientation of each ring: `F_0 = q_A`, `F_1 = F_0 q_B`, `F_2 = F_1 q_C = q`.
+    pub frames: [DQuat; 3],
+    /// The world axis each ring turns about now: `A`, `F_0 B`, `F_1 C`.
+    pub world_axes: [DVec3; 3],
+    /// A unit direction in each ring's plane that turns with the ring: where the next ring's
+    /// axle is fixed to it (and, for the inner ring, where the object is held).
+    pub references: [DVec3; 3],
+}
+
+impl Rings {
+    /// The rings of `order` at the angles `(a, b, c)` (radians).
+    pub fn new(order: EulerOrder, angles: [f64; 3]) -> Rings {
+        let [i, j, k] = order.axes;
+        let (axes, angle_of) = if order.extrinsic {
+            ([k, j, i], [2, 1, 0])
+        } else {
+            ([i, j, k], [0, 1, 2])
+        };
+        let turn = |n: usize| elementary(axes[n], angles[angle_of[n]]);
+        let f0 = turn(0);
+        let f1 = hamilton_product(f0, turn(1));
+        let f2 = hamilton_product(f1, turn(2));
+        let frames = [f0, f1, f2];
+        let rotate = |q: DQuat, v: DVec3| rotate_vector(q, v).unwrap_or(v);
+        let world_axes = [
+            unit(axes[0]),
+            rotate(f0, unit(axes[1])),
+            rotate(f1, unit(axes[2])),
+        ];
+        // The inner ring holds the object along a body axis other than its own.
+        let holder = if axes[0] != axes[2] { axes[0] } else { axes[1] };
+        let references = [world_axes[1], world_axes[2], rotate(f2, unit(holder))];
+        Rings {
+            axes,
+            angle_of,
+            frames,
+            world_axes,
+            references,
+        }
+    }
+}
+
+/// What the last "turn by a quaternion" did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuaternionTurn {
+    /// The world axis turned about (unit).
+    pub axis: DVec3,
+    /// The angle turned, radians.
+    pub angle: f64,
+    /// How much each Euler angle had to change to follow, radians in (-pi, pi].
+    pub jumps: [f64; 3],
+}
+
+/// The gimbal-lock scene: an Euler order, the pose's three angles, an interpolation from a start
+/// to an end triple, and the camera.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Gimbal {
+    order: EulerOrder,
+    angles: [f64; 3],
+    start: [f64; 3],
+    end: [f64; 3],
+    t: f64,
+    interpolating: bool,
+    playing: bool,
+    direction: f64,
+    last_turn: Option<QuaternionTurn>,
+    /// The orbiting camera.
+    pub camera: Camera,
+}
+
+fn degrees(values: [f64; 3]) -> [f64; 3] {
+    values.map(|v| v * PI / 180.0)
+}
+
+/// The default pose, degrees (a general orientation with all three rings apart).
+pub const DEFAULT_POSE_DEGREES: [f64; 3] = [30.0, 25.0, 15.0];
+/// The default interpolation start and end, degrees: yaw from -90 to 90 at a pitch of 75, close
+/// to the lock, where lerping the angles and slerp differ most.
+pub const NEAR_LOCK_START_DEGREES: [f64; 3] = [-90.0, 75.0, 0.0];
+/// See [`NEAR_LOCK_START_DEGREES`].
+pub const NEAR_LOCK_END_DEGREES: [f64; 3] = [90.0, 75.0, 0.0];
+
+/// The camera of this scene: a little farther out than the cube scene's, so the rings fit.
+pub fn default_camera() -> Camera {
+    Camera {
+        distance: 6.9,
+        ..Camera::default()
+    }
+}
+
+impl Default for Gimbal {
+    fn default() -> Gimbal {
+        Gimbal {
+            // Yaw about y, pitch about x, roll about z: the usual order of a y-up game engine.
+            order: EulerOrder {
+                axes: [1, 0, 2],
+                extrinsic: false,
+            },
+            angles: degrees(DEFAULT_POSE_DEGREES),
+            start: degrees(NEAR_LOCK_START_DEGREES),
+            end: degrees(NEAR_LOCK_END_DEGREES),
+            t: 0.0,
+            interpolating: false,
+            playing: false,
+            direction: 1.0,
+            last_turn: None,
+            camera: default_camera(),
+        }
+    }
+}
+
+fn finite_angles(what: &str, angles: [f64; 3]) -> MathResult<[f64; 3]> {
+    for (name, value) in ANGLE_NAMES.iter().zip(angles) {
+        finite(&format!("{what} angle {name}"), value)?;
+    }
+    Ok(angles.map(wrap_angle))
+}
+
+impl Gimbal {
+    /// The Euler order.
+    pub fn order(&self) -> EulerOrder {
+        self.order
+    }
+
+    /// Changes the Euler order and keeps the orientation: the pose, the start and the end are
+    /// re-expressed in the new order by [`to_euler`] (so the object stays put and the rings
+    /// rearrange). Errors: an unknown name gives [`MathError::UnknownEulerOrder`]; the old order
+    /// stays.
+    pub fn set_order(&mut self, name: &str) -> MathResult<()> {
+        let order = EulerOrder::parse(name)?;
+        let convert = |angles: [f64; 3]| -> MathResult<[f64; 3]> {
+            let q = from_euler(self.order, angles[0], angles[1], angles[2])?;
+            Ok(to_euler(q, order)?.angles.map(wrap_angle))
+        };
+        let (angles, start, end) = (convert(self.angles)?, convert(self.start)?, convert(self.end)?);
+        self.order = order;
+        self.angles = angles;
+        self.start = start;
+        self.end = end;
+        self.last_turn = None;
+        Ok(())
+    }
+
+    /// The pose's Euler angles `[a, b, c]`, radians in (-pi, pi], in the order's sequence.
+    pub fn angles(&self) -> [f64; 3] {
+        self.angles
+    }
+
+    /// Sets the pose (radians, wrapped into (-pi, pi]) and leaves the interpolation.
+    /// Errors: a non-finite angle gives [`MathError::NotFinite`]; the old pose stays.
+    pub fn set_angles(&mut self, angles: [f64; 3]) -> MathResult<()> {
+        self.angles = finite_angles("the Euler", angles)?;
+        self.interpolating = false;
+        self.playing = false;
+        self.last_turn = None;
+        Ok(())
+    }
+
+    /// The orientation of the pose, `from_euler(order, a, b, c)`, a unit quaternion.
+    pub fn orientation(&self) -> DQuat {
+        let [a, b, c] = self.angles;
+        from_euler(self.order, a, b, c).unwrap_or(DQuat::IDENTITY)
+    }
+
+    /// The rings of the pose.
+    pub fn rings(&self) -> Rings {
+        Rings::new(self.order, self.angles)
+    }
+
+    /// `to_euler(q, order)` of the pose's quaternion: the angles read back (equal to the pose's
+    /// away from the lock; at the lock the core puts the whole turn in one angle).
+    pub fn angles_back(&self) -> MathResult<EulerAngles> {
+        to_euler(self.orientation(), self.order)
+    }
+
+    /// The angle between the pose and the lock, radians in [0, pi/2]: for Tait-Bryan orders how
+    /// far the middle angle is from +-pi/2 (`asin |cos b|`), for proper Euler orders from 0 or pi
+    /// (`asin |sin b|`).
+    pub fn lock_distance(&self) -> f64 {
+        self.lock_closeness().clamp(0.0, 1.0).asin()
+    }
+
+    fn lock_closeness(&self) -> f64 {
+        let b = self.angles[1];
+        if self.order.is_proper() {
+            b.sin().abs()
+        } else {
+            b.cos().abs()
+        }
+    }
+
+    /// Whether the pose is free, near the lock or locked. Locked means `|cos b|` (Tait-Bryan) or
+    /// `|sin b|` (proper) is below the core's [`GIMBAL_LOCK_TOLERANCE`], the same test as
+    /// [`to_euler`]'s `gimbal_lock` flag; near means within [`NEAR_LOCK`].
+    pub fn lock(&self) -> Lock {
+        if self.lock_closeness() < GIMBAL_LOCK_TOLERANCE {
+            Lock::Locked
+        } else if self.lock_distance() < NEAR_LOCK {
+            Lock::Near
+        } else {
+            Lock::Free
+        }
+    }
+
+    /// The world axis each angle's slider turns the object about, in the order `[a, b, c]`:
+    /// changing that angle alone turns the object about this axis. At the lock the axes of `a`
+    /// and `c` are parallel (equal up to sign).
+    pub fn slider_axes(&self) -> [DVec3; 3] {
+        let rings = self.rings();
+        let mut axes = [DVec3::ZERO; 3];
+        for (ring, angle) in rings.angle_of.iter().enumerate() {
+            axes[*angle] = rings.world_axes[ring];
+        }
+        axes
+    }
+
+    /// The world axis the gimbal turns about worst: perpendicular to the outer and middle ring
+    /// axes, `n = A x (F_0 B)` (unit, as the two are perpendicular). At the lock no change of
+    /// the three angles turns the object about `n`.
+    pub fn lost_axis(&self) -> DVec3 {
+        let w = self.rings().world_axes;
+        w[0].cross(w[1]).normalize_or(DVec3::Z)
+    }
+
+    /// Turns the object by `angle` radians about the world axis [`Gimbal::lost_axis`] with a
+    /// quaternion, `q' = rotation_axis(n, angle) q`, then reads the angles back with
+    /// [`to_euler`] so the rings follow. Returns how much each angle had to jump: near the lock a
+    /// small turn of the quaternion makes the outer and inner rings swing far.
+    /// Errors: a non-finite angle gives [`MathError::NotFinite`]; the pose stays.
+    pub fn turn_by_quaternion(&mut self, angle: f64) -> MathResult<QuaternionTurn> {
+        let axis = self.lost_axis();
+        let r = rotation_axis(axis, finite("the quaternion turn angle", angle)?)?;
+        let q = hamilton_product(r, self.orientation());
+        let after = to_euler(q, self.order)?.angles.map(wrap_angle);
+        let mut jumps = [0.0; 3];
+        for (n, jump) in jumps.iter_mut().enumerate() {
+            *jump = wrap_angle(after[n] - self.angles[n]);
+        }
+        self.angles = after;
+        self.interpolating = false;
+        self.playing = false;
+        let turn = QuaternionTurn { axis, angle, jumps };
+        self.last_turn = Some(turn);
+        Ok(turn)
+    }
+
+    /// The last quaternion turn, if the pose has not been set since.
+    pub fn last_turn(&self) -> Option<QuaternionTurn> {
+        self.last_turn
+    }
+
+    /// Sets the pose to the rotation by `angle` radians about `axis` (normalized), expressed in
+    /// the order's Euler angles by [`to_euler`]. Errors: the zero axis gives
+    /// [`MathError::ZeroAxis`], non-finite input [`MathError::NotFinite`]; the pose stays.
+    pub fn set_axis_angle(&mut self, axis: DVec3, angle: f64) -> MathResult<()> {
+        let q = rotation_axis(axis, angle)?;
+        let angles = to_euler(q, self.order)?.angles;
+        self.set_angles(angles)
+    }
+
+    /// The interpolation's start triple, radians.
+    pub fn start(&self) -> [f64; 3] {
+        self.start
+    }
+
+    /// The interpolation's end triple, radians.
+    pub fn end(&self) -> [f64; 3] {
+        self.end
+    }
+
+    /// Sets the start triple (radians, wrapped). Errors: non-finite gives
+    /// [`MathError::NotFinite`]; the old start stays.
+    pub fn set_start(&mut self, angles: [f64; 3]) -> MathResult<()> {
+        self.start = finite_angles("the start", angles)?;
+        self.refresh_interpolation();
+        Ok(())
+    }
+
+    /// Sets the end triple (radians, wrapped). Errors as [`Gimbal::set_start`].
+    pub fn set_end(&mut self, angles: [f64; 3]) -> MathResult<()> {
+        self.end = finite_angles("the end", angles)?;
+        self.refresh_interpolation();
+        Ok(())
+    }
+
+    fn refresh_interpolation(&mut self) {
+        if self.interpolating {
+            self.angles = self.euler_at(self.t);
+        }
+    }
+
+    /// The interpolation parameter t in [0, 1].
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+
+    /// Whether the pose is the Euler-angle interpolation at t (set by [`Gimbal::set_t`]).
+    pub fn interpolating(&self) -> bool {
+        self.interpolating
+    }
+
+    /// Sets t (clamped to [0, 1]) and puts the gimbal at the Euler-angle interpolation
+    /// `start + t (end - start)`. Errors: a non-finite t gives [`MathError::NotFinite`].
+    pub fn set_t(&mut self, t: f64) -> MathResult<()> {
+        self.t = finite("t", t)?.clamp(0.0, 1.0);
+        self.interpolating = true;
+        self.angles = self.euler_at(self.t);
+        self.last_turn = None;
+        Ok(())
+    }
+
+    /// Euler-angle interpolation: each angle lerped, `start + t (end - start)` (radians).
+    pub fn euler_at(&self, t: f64) -> [f64; 3] {
+        let mut out = [0.0; 3];
+        for (n, v) in out.iter_mut().enumerate() {
+            *v = self.start[n] + t * (self.end[n] - self.start[n]);
+        }
+        out
+    }
+
+    /// The orientation of the Euler-angle interpolation at t.
+    pub fn euler_orientation_at(&self, t: f64) -> MathResult<DQuat> {
+        let [a, b, c] = self.euler_at(t);
+        from_euler(self.order, a, b, c)
+    }
+
+    /// Slerp between the start and end orientations (the short way), at t.
+    pub fn slerp_at(&self, t: f64) -> MathResult<DQuat> {
+        let [a0, b0, c0] = self.start;
+        let [a1, b1, c1] = self.end;
+        slerp(
+            from_euler(self.order, a0, b0, c0)?,
+            from_euler(self.order, a1, b1, c1)?,
+            t,
+            Path::Shortest,
+        )
+    }
+
+    /// The rotation angle between the Euler-interpolated and the slerped orientation at t,
+    /// radians in [0, pi]: how far Euler interpolation strays from slerp's path.
+    pub fn interpolation_gap(&self, t: f64) -> MathResult<f64> {
+        let qe = self.euler_orientation_at(t)?;
+        let qs = self.slerp_at(t)?;
+        Ok(to_axis_angle(hamilton_product(conjugate(qe), qs))?.1)
+    }
+
+    /// Starts or stops playing the interpolation (playing also shows it).
+    pub fn set_playing(&mut self, playing: bool) {
+        self.playing = playing;
+        if playing && !self.interpolating {
+            self.interpolating = true;
+            self.angles = self.euler_at(self.t);
+        }
+    }
+
+    /// Whether the interpolation is playing.
+    pub fn playing(&self) -> bool {
+        self.playing
+    }
+
+    /// Advances the interpolation by `dt` seconds while playing, going back and forth between
+    /// t = 0 and t = 1 at [`PLAY_SPEED`]. Errors: a non-finite dt gives [`MathError::NotFinite`].
+    pub fn advance(&mut self, dt: f64) -> MathResult<()> {
+        finite("the time step", dt)?;
+        if !self.playing {
+            return Ok(());
+        }
+        let mut t = self.t + self.direction * PLAY_SPEED * dt.clamp(0.0, 1.0);
+        if t > 1.0 {
+            t = 2.0 - t;
+            self.direction = -1.0;
+        } else if t < 0.0 {
+            t = -t;
+            self.direction = 1.0;
+        }
+        self.t = t.clamp(0.0, 1.0);
+        self.angles = self.euler_at(self.t);
+        Ok(())
+    }
+
+    /// The body axis (0 = x, 1 = y, 2 = z) whose tip the interpolation paths trace: the one whose
+    /// Euler and slerp paths are farthest apart, so the difference shows.
+    pub fn traced_axis(&self) -> MathResult<usize> {
+        let mut best = (0, -1.0);
+        for axis in 0..3 {
+            let mut apart: f64 = 0.0;
+            for s in 0..=8 {
+                let t = s as f64 / 8.0;
+                let e = rotate_vector(self.euler_orientation_at(t)?, unit(axis))?;
+                let q = rotate_vector(self.slerp_at(t)?, unit(axis))?;
+                apart = apart.max((e - q).length());
+            }
+            if apart > best.1 + 1e-9 {
+                best = (axis, apart);
+            }
+        }
+        Ok(best.0)
+    }
+
+    /// Puts everything back as it started (order YXZ, the default pose, camera, interpolation).
+    pub fn reset(&mut self) {
+        *self = Gimbal::default();
+    }
+
+    /// The shapes of one frame on a `width` x `height` viewport (CSS pixels), sorted far to near:
+    /// the stand, the three rings with their axles, the cube with its body axes, the lost axis
+    /// near the lock, the interpolation paths while interpolating, and a legend.
+    /// Errors: a viewport that is not positive gives [`MathError::NotPositive`].
+    pub fn frame(&self, width: f64, height: f64) -> MathResult<Vec<Drawn>> {
+        check_viewport(width, height, 1.0)?;
+        let mut pen = Pen {
+            camera: self.camera,
+            width,
+            height,
+            drawn: Vec::with_capacity(1200),
+        };
+        let rings = self.rings();
+        let lock = self.lock();
+        let colors = rings.axes.map(axis_color);
+        let letters = rings.angle_of.map(|n| ANGLE_NAMES[n]);
+
+        // The stand, fixed in the world: the outer ring turns on it.
+        let stand = rings.world_axes[0] * STAND;
+        pen.line(-stand, stand, shaded(colors[0], 0.8), 3.0, 20, 1e-3, false);
+        // Each ring's axle is a diameter of the ring outside it, fixed to that ring.
+        for n in 1..3 {
+            let half = rings.world_axes[n] * RING_RADII[n - 1];
+            pen.line(-half, half, colors[n], 3.0, 16, 1e-3, false);
+        }
+        // The inner ring holds the cube by two spokes.
+        let holder = rings.references[2];
+        for side in [-1.0, 1.0] {
+            let from = holder * (side * CUBE_HALF);
+            let to = holder * (side * RING_RADII[2]);
+            pen.line(from, to, lighten(colors[2], 0.25), 2.5, 6, 1e-3, false);
+        }
+
+        for n in 0..3 {
+            let glow = lock == Lock::Locked && n != 1;
+            pen.ring(
+                rings.world_axes[n],
+                rings.references[n],
+                RING_RADII[n],
+                colors[n],
+                glow,
+            );
+            // Beads where the next axle (or the cube's spokes) is fixed to the ring.
+            for side in [-1.0, 1.0] {
+                let p = pen.project(rings.references[n] * (side * RING_RADII[n]));
+                pen.drawn.push(Drawn {
+                    depth: p.depth - 3e-3,
+                    shape: Shape::Circle {
+                        center: [p.x, p.y],
+                        radius: 4.5,
+                    },
+                    paint: Paint::fill(lighten(colors[n], 0.5), 1.0).with_stroke(
+                        BACKGROUND,
+                        0.9,
+                        1.5,
+                    ),
+                });
+            }
+            // The ring's angle letter, a little outside the ring, 45 degrees from its bead.
+            let u = rings.references[n];
+            let v = rings.world_axes[n].cross(u);
+            let at = (u + v).normalize_or(u) * (RING_RADII[n] + 0.16);
+            let p = pen.project(at);
+            pen.text(p.depth - 5e-3, [p.x, p.y], letters[n], 17.0, colors[n], Align::Center);
+        }
+
+        let q = rings.frames[2];
+        pen.cube(q);
+
+        if lock != Lock::Free {
+            let n = self.lost_axis() * (RING_RADII[0] + 0.2);
+            pen.line(-n, n, ROTATION_AXIS_COLOR, 2.5, 18, 2e-3, true);
+            let p = pen.project(n * 1.1);
+            pen.text(
+                p.depth - 5e-3,
+                [p.x, p.y],
+                "lost",
+                15.0,
+                ROTATION_AXIS_COLOR,
+                Align::Center,
+            );
+        }
+
+        if self.interpolating {
+            self.interpolation_shapes(&mut pen, q)?;
+        }
+
+        // The legend, in front of everything: which ring turns by which angle about which axis.
+        for n in 0..3 {
+            pen.text(
+                -1e6,
+                [12.0, 18.0 + 19.0 * n as f64],
+                &format!(
+                    "{} ring: {} about {}",
+                    RING_NAMES[n], letters[n], AXIS_NAMES[rings.axes[n]]
+                ),
+                13.0,
+                colors[n],
+                Align::Left,
+            );
+        }
+        let banner = match lock {
+            Lock::Locked => Some(format!(
+                "GIMBAL LOCK: {} and {} turn about one axis",
+                letters[0], letters[2]
+            )),
+            Lock::Near => Some(format!(
+                "near gimbal lock: {} and {} almost share an axis",
+                letters[0], letters[2]
+            )),
+            Lock::Free => None,
+        };
+        if let Some(text) = banner {
+            pen.text(
+                -1e6,
+                [0.5 * width, height - 20.0],
+                &text,
+                15.0,
+                ROTATION_AXIS_COLOR,
+                Align::Center,
+            );
+        }
+
+        let mut drawn = pen.drawn;
+        sort_far_to_near(&mut drawn);
+        Ok(drawn)
+    }
+
+    fn interpolation_shapes(&self, pen: &mut Pen, q: DQuat) -> MathResult<()> {
+        let axis = self.traced_axis()?;
+        let tip = unit(axis) * TRACE_RADIUS;
+        let mut euler = Vec::with_capacity(PATH_SAMPLES + 1);
+        let mut slerped = Vec::with_capacity(PATH_SAMPLES + 1);
+        for s in 0..=PATH_SAMPLES {
+            let t = s as f64 / PATH_SAMPLES as f64;
+            euler.push(rotate_vector(self.euler_orientation_at(t)?, tip)?);
+            slerped.push(rotate_vector(self.slerp_at(t)?, tip)?);
+        }
+        for pair in euler.windows(2) {
+            pen.line(pair[0], pair[1], EULER_COLOR, 2.5, 1, 1e-3, false);
+        }
+        for pair in slerped.windows(2) {
+            pen.line(pair[0], pair[1], SLERP_COLOR, 2.5, 1, 1e-3, true);
+        }
+        for (p, text) in [(euler[0], "t=0"), (euler[PATH_SAMPLES], "t=1")] {
+            let s = pen.project(p * 1.12);
+            pen.text(s.depth - 5e-3, [s.x, s.y], text, 12.0, [230, 235, 245], Align::Center);
+        }
+        // The slerped object: a dashed wire cube and its traced tip.
+        let qs = self.slerp_at(self.t)?;
+        pen.wire_cube(qs, SLERP_COLOR);
+        let slerp_tip = rotate_vector(qs, tip)?;
+        pen.line(DVec3::ZERO, slerp_tip, SLERP_COLOR, 2.0, 6, 1e-3, true);
+        let euler_tip = rotate_vector(q, tip)?;
+        pen.line(DVec3::ZERO, euler_tip, EULER_COLOR, 2.0, 6, 1e-3, false);
+        for (p, color) in [(euler_tip, EULER_COLOR), (slerp_tip, SLERP_COLOR)] {
+            let s = pen.project(p);
+            pen.drawn.push(Drawn {
+                depth: s.depth - 4e-3,
+                shape: Shape::Circle {
+                    center: [s.x, s.y],
+                    radius: 5.0,
+                },
+                paint: Paint::fill(color, 1.0).with_stroke(BACKGROUND, 1.0, 1.5),
+            });
+        }
+        let right = pen.width - 12.0;
+        let body = ["x", "y", "z"][axis];
+        for (n, (text, color)) in [
+            ("Euler angles lerped (solid)".to_string(), EULER_COLOR),
+            ("slerp (dashed)".to_string(), SLERP_COLOR),
+            (format!("paths of the body {body} axis tip"), [200, 206, 220]),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            pen.text(
+                -1e6,
+                [right, 18.0 + 19.0 * n as f64],
+                &text,
+                13.0,
+                color,
+                Align::Right,
+            );
+        }
+        Ok(())
+    }
+}
+
+/// Collects the shapes of a frame, projecting world points with the camera.
+struct Pen {
+    camera: Camera,
+    width: f64,
+    height: f64,
+    drawn: Vec<Drawn>,
+}
+
+const FACES: [([usize; 4], Rgb); 6] = [
+    ([1, 3, 7, 5], [236, 110, 118]), // +x
+    ([0, 4, 6, 2], [236, 110, 118]), // -x
+    ([2, 6, 7, 3], [110, 200, 130]), // +y
+    ([0, 1, 5, 4], [110, 200, 130]), // -y
+    ([4, 5, 7, 6], [110, 150, 236]), // +z
+    ([0, 2, 3, 1], [110, 150, 236]), // -z
+];
+
+fn corner(index: usize) -> DVec3 {
+    let pick = |bit: usize| {
+        if index & bit != 0 {
+            CUBE_HALF
+        } else {
+            -CUBE_HALF
+        }
+    };
+    DVec3::new(pick(1), pick(2), pick(4))
+}
+
+impl Pen {
+    fn project(&self, p: DVec3) -> crate::scene::Projected {
+        self.camera.project(p, self.width, self.height)
+    }
+
+    /// A straight 3D line cut into `pieces`, each sorted on its own; `bias` pulls it forward.
+    #[allow(clippy::too_many_arguments)]
+    fn line(
+        &mut self,
+        from: DVec3,
+        to: DVec3,
+        color: Rgb,
+        width: f64,
+        pieces: usize,
+        bias: f64,
+        dashed: bool,
+    ) {
+        for piece in 0..pieces {
+            let a = from.lerp(to, piece as f64 / pieces as f64);
+            let b = from.lerp(to, (piece + 1) as f64 / pieces as f64);
+            let (pa, pb) = (self.project(a), self.project(b));
+            let mut d = Drawn::line(
+                0.5 * (pa.depth + pb.depth) - bias,
+                [pa.x, pa.y],
+                [pb.x, pb.y],
+                color,
+                width,
+            );
+            if dashed {
+                d.paint = d.paint.dashed();
+            }
+            self.drawn.push(d);
+        }
+    }
+
+    /// A text with a dark outline, readable over lines and faces.
+    fn text(&mut self, depth: f64, at: [f64; 2], text: &str, size: f64, color: Rgb, align: Align) {
+        let mut d = Drawn::text(depth, at, text, size, lighten(color, 0.35), align);
+        d.paint = d.paint.with_stroke(BACKGROUND, 1.0, 4.0);
+        self.drawn.push(d);
+    }
+
+    /// A ring of `radius` about `axis`: a thick tube-like band (a dark stroke shaded by how near
+    /// it is, with a light highlight on top), optionally with a yellow glow beneath.
+    fn ring(&mut self, axis: DVec3, reference: DVec3, radius: f64, color: Rgb, glow: bool) {
+        let u = reference;
+        let v = axis.cross(u);
+        let point = |s: usize| {
+            let phi = TAU * s as f64 / RING_SEGMENTS as f64;
+            (u * phi.cos() + v * phi.sin()) * radius
+        };
+        for s in 0..RING_SEGMENTS {
+            let (a, b) = (point(s), point(s + 1));
+            let (pa, pb) = (self.project(a), self.project(b));
+            let depth = 0.5 * (pa.depth + pb.depth);
+            let nearness = (self.camera.to_view(0.5 * (a + b)).z / radius).clamp(-1.0, 1.0);
+            let light = 0.5 + 0.25 * (nearness + 1.0);
+            let points = vec![[pa.x, pa.y], [pb.x, pb.y]];
+            if glow {
+                self.drawn.push(Drawn {
+                    depth: depth + 1e-4,
+                    shape: Shape::Polyline {
+                        points: points.clone(),
+                    },
+                    paint: Paint {
+                        fill: None,
+                        stroke: Some((ROTATION_AXIS_COLOR, 0.45, 15.0)),
+                        dashed: false,
+                    },
+                });
+            }
+            self.drawn.push(Drawn {
+                depth,
+                shape: Shape::Polyline {
+                    points: points.clone(),
+                },
+                paint: Paint::stroke(shaded(color, light), 7.0),
+            });
+            self.drawn.push(Drawn {
+                depth: depth - 1e-4,
+                shape: Shape::Polyline { points },
+                paint: Paint {
+                    fill: None,
+                    stroke: Some((lighten(color, 0.35 * light), 0.9, 2.0)),
+                    dashed: false,
+                },
+            });
+        }
+    }
+
+    /// The object: a cube turned by `q`, faces shaded and back faces dimmed (as the cube scene
+    /// draws it), with its body axes x, y, z.
+    fn cube(&mut self, q: DQuat) {
+        let turn = |p: DVec3| rotate_vector(q, p).unwrap_or(p);
+        let eye = DVec3::new(0.0, 0.0, self.camera.distance);
+        let light = DVec3::new(-0.4, 0.7, 0.6).normalize();
+        for (corners, color) in FACES {
+            let world: Vec<DVec3> = corners.iter().map(|c| turn(corner(*c))).collect();
+            let view: Vec<DVec3> = world.iter().map(|p| self.camera.to_view(*p)).collect();
+            let centre = view.iter().fold(DVec3::ZERO, |a, p| a + *p) / 4.0;
+            let normal = (view[1] - view[0])
+                .cross(view[2] - view[1])
+                .normalize_or_zero();
+            let facing = normal.dot(eye - centre) > 0.0;
+            let shade = 0.55 + 0.45 * normal.dot(light).max(0.0);
+            let (alpha, light, edge) = if facing {
+                (FRONT_FACE_ALPHA, shade, 0.9)
+            } else {
+                (BACK_FACE_ALPHA, 0.45 * shade, 0.3)
+            };
+            let points = world
+                .iter()
+                .map(|p| self.project(*p))
+                .map(|p| [p.x, p.y])
+                .collect();
+            self.drawn.push(Drawn {
+                depth: self.camera.distance - centre.z,
+                shape: Shape::Polygon { points },
+                paint: Paint::fill(shaded(color, light), alpha).with_stroke(
+                    [235, 240, 250],
+                    edge,
+                    1.2,
+                ),
+            });
+        }
+        for (axis, text) in ["x", "y", "z"].into_iter().enumerate() {
+            let color = axis_color(axis);
+            self.line(DVec3::ZERO, turn(unit(axis) * 0.85), color, 2.5, 8, 2e-3, false);
+            let p = self.project(turn(unit(axis) * 0.97));
+            self.text(p.depth - 5e-3, [p.x, p.y], text, 13.0, color, Align::Center);
+        }
+    }
+
+    /// The twelve edges of the cube turned by `q`, dashed.
+    fn wire_cube(&mut self, q: DQuat, color: Rgb) {
+        for i in 0..8 {
+            for bit in [1, 2, 4] {
+                if i & bit == 0 {
+                    let a = rotate_vector(q, corner(i)).unwrap_or(DVec3::ZERO);
+                    let b = rotate_vector(q, corner(i | bit)).unwrap_or(DVec3::ZERO);
+                    self.line(a, b, color, 1.6, 2, 3e-3, true);
+                }
+            }
+        }
+    }
+}
