@@ -139,6 +139,13 @@ impl GimbalScene {
         self.gimbal.lock_distance()
     }
 
+    /// The lock test's number: `cos b` for Tait-Bryan orders, `sin b` for proper Euler orders
+    /// (the pose is locked when its size is below 1e-7).
+    #[wasm_bindgen(js_name = lockTest, getter)]
+    pub fn lock_test(&self) -> f64 {
+        self.gimbal.lock_test()
+    }
+
     /// Nine numbers: the world axis each slider turns the cube about, for `a`, then `b`, then `c`
     /// (unit vectors). At the lock the axes of `a` and `c` are equal up to sign.
     #[wasm_bindgen(js_name = sliderAxes)]

@@ -41,8 +41,9 @@ pub const QUATERNION_TURN: f64 = 10.0 * PI / 180.0;
 const CUBE_HALF: f64 = 0.45;
 /// Half the length of the stand the outer ring turns on.
 const STAND: f64 = 2.3;
-/// The radius at which the tips of the body axes are traced for the interpolation.
-const TRACE_RADIUS: f64 = 1.05;
+/// The radius at which the tip of a body axis is traced for the interpolation (outside the
+/// outer ring, so the two paths stand clear of the rings).
+const TRACE_RADIUS: f64 = 2.15;
 /// Pieces per ring; each sorts on its own, so rings pass in front of and behind each other.
 const RING_SEGMENTS: usize = 72;
 /// Samples of each interpolation path.
@@ -170,16 +171,18 @@ fn degrees(values: [f64; 3]) -> [f64; 3] {
 
 /// The default pose, degrees (a general orientation with all three rings apart).
 pub const DEFAULT_POSE_DEGREES: [f64; 3] = [30.0, 25.0, 15.0];
-/// The default interpolation start and end, degrees: yaw from -90 to 90 at a pitch of 75, close
-/// to the lock, where lerping the angles and slerp differ most.
-pub const NEAR_LOCK_START_DEGREES: [f64; 3] = [-90.0, 75.0, 0.0];
+/// The default interpolation start, degrees, for the order YXZ: close to the lock (pitch 80),
+/// where `(a, b, c)` and `(a + 180, b, c - 180)` are only 20 degrees apart as orientations
+/// (`2 (90 - b)`), yet lerping the angles swings the outer and inner rings by 180 degrees each
+/// and the cube through a whole extra turn, while slerp takes the short 20 degrees.
+pub const NEAR_LOCK_START_DEGREES: [f64; 3] = [-90.0, 80.0, 90.0];
 /// See [`NEAR_LOCK_START_DEGREES`].
-pub const NEAR_LOCK_END_DEGREES: [f64; 3] = [90.0, 75.0, 0.0];
+pub const NEAR_LOCK_END_DEGREES: [f64; 3] = [90.0, 80.0, -90.0];
 
 /// The camera of this scene: a little farther out than the cube scene's, so the rings fit.
 pub fn default_camera() -> Camera {
     Camera {
-        distance: 6.9,
+        distance: 6.6,
         ..Camera::default()
     }
 }
@@ -277,11 +280,17 @@ impl Gimbal {
     }
 
     fn lock_closeness(&self) -> f64 {
+        self.lock_test().abs()
+    }
+
+    /// The number the lock test looks at: `cos b` for Tait-Bryan orders (0 at the lock,
+    /// b = +-pi/2), `sin b` for proper Euler orders (0 at b = 0 or pi).
+    pub fn lock_test(&self) -> f64 {
         let b = self.angles[1];
         if self.order.is_proper() {
-            b.sin().abs()
+            b.sin()
         } else {
-            b.cos().abs()
+            b.cos()
         }
     }
 
@@ -643,8 +652,8 @@ impl Gimbal {
             pen.line(pair[0], pair[1], SLERP_COLOR, 2.5, 1, 1e-3, true);
         }
         for (p, text) in [(euler[0], "t=0"), (euler[PATH_SAMPLES], "t=1")] {
-            let s = pen.project(p * 1.12);
-            pen.text(s.depth - 5e-3, [s.x, s.y], text, 12.0, [230, 235, 245], Align::Center);
+            let s = pen.project(p * 1.09);
+            pen.text(s.depth - 5e-3, [s.x, s.y], text, 13.0, EULER_COLOR, Align::Center);
         }
         // The slerped object: a dashed wire cube and its traced tip.
         let qs = self.slerp_at(self.t)?;
@@ -779,11 +788,7 @@ impl Pen {
                     shape: Shape::Polyline {
                         points: points.clone(),
                     },
-                    paint: Paint {
-                        fill: None,
-                        stroke: Some((ROTATION_AXIS_COLOR, 0.45, 15.0)),
-                        dashed: false,
-                    },
+                    paint: Paint::stroke(shaded(ROTATION_AXIS_COLOR, 0.7), 14.0),
                 });
             }
             self.drawn.push(Drawn {
@@ -796,11 +801,7 @@ impl Pen {
             self.drawn.push(Drawn {
                 depth: depth - 1e-4,
                 shape: Shape::Polyline { points },
-                paint: Paint {
-                    fill: None,
-                    stroke: Some((lighten(color, 0.35 * light), 0.9, 2.0)),
-                    dashed: false,
-                },
+                paint: Paint::stroke(lighten(shaded(color, light), 0.4), 2.0),
             });
         }
     }

@@ -36,7 +36,7 @@ export default {
 
     const showMessage = (text) => setText(ui.message, text);
     const unit = () => settings.get().angleUnit;
-    const unitLabel = () => (unit() === 'deg' ? 'degrees' : 'radians');
+    const unitLabel = () => (unit() === 'deg' ? 'deg' : 'rad');
 
     // ---- the Euler order
     const orderId = 'gimbal-order';
@@ -128,19 +128,11 @@ export default {
       scene.setEnd(a, b, c);
       refresh();
     });
-    const reset = button('Reset', () => {
-      stopPlaying();
-      scene.reset();
-      tSlider.set(0);
-      showMessage('');
-      refresh();
-    });
-
     ui.controls.append(
       el('div', { class: 'field' }, el('label', { for: orderId }, 'Euler order'), orderSelect, orderNote),
       ...angleControls.map((c) => el('div', { class: 'gimbal-angle' }, c.range.element, c.field.element)),
       el('div', { class: 'gimbal-group', role: 'group', 'aria-label': 'Turn by a quaternion about the lost axis n' }, el('p', { class: 'gimbal-note' }, 'Turn the cube by a quaternion about the lost axis n (the yellow dashed line near the lock):'), el('div', { class: 'buttons' }, turnPlus, turnMinus)),
-      el('div', { class: 'gimbal-group', role: 'group', 'aria-label': 'Interpolation' }, tSlider.element, el('div', { class: 'buttons' }, play, captureStart, captureEnd, reset)),
+      el('div', { class: 'gimbal-group', role: 'group', 'aria-label': 'Interpolation' }, tSlider.element, el('div', { class: 'buttons' }, play, captureStart, captureEnd)),
     );
 
     const preset = (label, action) =>
@@ -158,9 +150,10 @@ export default {
       preset('Gimbal lock (pitch b = 90°)', () => scene.setAngles(radians(30), radians(90), 0)),
       preset('90° about x', () => scene.setAxisAngle(1, 0, 0, Math.PI / 2)),
       preset('Interpolation near the lock', () => {
-        scene.setStart(radians(-90), radians(75), 0);
-        scene.setEnd(radians(90), radians(75), 0);
-        scene.setT(0.5);
+        scene.setOrder('YXZ');
+        scene.setStart(radians(-90), radians(80), radians(90));
+        scene.setEnd(radians(90), radians(80), radians(-90));
+        scene.setT(0.25);
       }),
       preset('Reset', () => {
         scene.reset();
@@ -246,16 +239,16 @@ export default {
       const factors = Array.from(scene.factors());
       const names = [0, 1, 2].map((k) => `q_{${AXIS_NAMES[rings[2 * k]].toLowerCase()}}`);
       const letters = [0, 1, 2].map((k) => ANGLE_NAMES[rings[2 * k + 1]]);
-      const middle = angles[1];
       const proper = order[0] === order[2];
-      const lockTex = proper ? `\\sin b = ${texNumber(Math.sin(middle))}` : `\\cos b = ${texNumber(Math.cos(middle))}`;
+      const lockTex = `${proper ? '\\sin' : '\\cos'} b = ${texNumber(scene.lockTest)}`;
+      const order4 = settings.get().order;
+      const lines = [0, 1, 2].map((k) => `${names[k]}(${texAngle(angles[rings[2 * k + 1]], unit())}) = ${texTuple(factors.slice(4 * k, 4 * k + 4), order4)}`);
       renderFormula(
         ui.formula,
-        `\\begin{aligned} q &= ${names.map((n, k) => `${n}(${letters[k]})`).join('\\,')} \\\\ ` +
-          `&= ${names.map((n, k) => `${n}(${texAngle(angles[rings[2 * k + 1]], unit())})`).join('\\,')} \\\\ ` +
-          `&= ${[0, 1, 2].map((k) => texTuple(factors.slice(4 * k, 4 * k + 4), settings.get().order)).join('\\,')} \\\\ ` +
-          `&= ${texTuple(q, settings.get().order)} \\\\ ` +
-          `& ${lockTex}${lock === 'locked' ? '\\;\\Rightarrow\\;\\text{gimbal lock}' : ''} \\end{aligned}`,
+        `\\begin{gathered} q = ${names.map((n, k) => `${n}(${letters[k]})`).join('\\,')} \\\\[0.3em] ` +
+          `${lines.join(' \\\\ ')} \\\\[0.3em] ` +
+          `q = ${texTuple(q, order4)} \\\\[0.3em] ` +
+          `\\text{lock test: } ${lockTex}${lock === 'locked' ? '\\;\\Rightarrow\\;\\text{gimbal lock}' : ''} \\end{gathered}`,
       );
     }
 
