@@ -231,7 +231,11 @@ impl Gimbal {
             let q = from_euler(self.order, angles[0], angles[1], angles[2])?;
             Ok(to_euler(q, order)?.angles.map(wrap_angle))
         };
-        let (angles, start, end) = (convert(self.angles)?, convert(self.start)?, convert(self.end)?);
+        let (angles, start, end) = (
+            convert(self.angles)?,
+            convert(self.start)?,
+            convert(self.end)?,
+        );
         self.order = order;
         self.angles = angles;
         self.start = start;
@@ -558,11 +562,8 @@ impl Gimbal {
                         center: [p.x, p.y],
                         radius: 4.5,
                     },
-                    paint: Paint::fill(lighten(colors[n], 0.5), 1.0).with_stroke(
-                        BACKGROUND,
-                        0.9,
-                        1.5,
-                    ),
+                    paint: Paint::fill(lighten(colors[n], 0.5), 1.0)
+                        .with_stroke(BACKGROUND, 0.9, 1.5),
                 });
             }
             // The ring's angle letter, a little outside the ring, 45 degrees from its bead.
@@ -570,7 +571,14 @@ impl Gimbal {
             let v = rings.world_axes[n].cross(u);
             let at = (u + v).normalize_or(u) * (RING_RADII[n] + 0.16);
             let p = pen.project(at);
-            pen.text(p.depth - 5e-3, [p.x, p.y], letters[n], 17.0, colors[n], Align::Center);
+            pen.text(
+                p.depth - 5e-3,
+                [p.x, p.y],
+                letters[n],
+                17.0,
+                colors[n],
+                Align::Center,
+            );
         }
 
         let q = rings.frames[2];
@@ -653,7 +661,14 @@ impl Gimbal {
         }
         for (p, text) in [(euler[0], "t=0"), (euler[PATH_SAMPLES], "t=1")] {
             let s = pen.project(p * 1.09);
-            pen.text(s.depth - 5e-3, [s.x, s.y], text, 13.0, EULER_COLOR, Align::Center);
+            pen.text(
+                s.depth - 5e-3,
+                [s.x, s.y],
+                text,
+                13.0,
+                EULER_COLOR,
+                Align::Center,
+            );
         }
         // The slerped object: a dashed wire cube and its traced tip.
         let qs = self.slerp_at(self.t)?;
@@ -678,7 +693,10 @@ impl Gimbal {
         for (n, (text, color)) in [
             ("Euler angles lerped (solid)".to_string(), EULER_COLOR),
             ("slerp (dashed)".to_string(), SLERP_COLOR),
-            (format!("paths of the body {body} axis tip"), [200, 206, 220]),
+            (
+                format!("paths of the body {body} axis tip"),
+                [200, 206, 220],
+            ),
         ]
         .into_iter()
         .enumerate()
@@ -843,7 +861,15 @@ impl Pen {
         }
         for (axis, text) in ["x", "y", "z"].into_iter().enumerate() {
             let color = axis_color(axis);
-            self.line(DVec3::ZERO, turn(unit(axis) * 0.85), color, 2.5, 8, 2e-3, false);
+            self.line(
+                DVec3::ZERO,
+                turn(unit(axis) * 0.85),
+                color,
+                2.5,
+                8,
+                2e-3,
+                false,
+            );
             let p = self.project(turn(unit(axis) * 0.97));
             self.text(p.depth - 5e-3, [p.x, p.y], text, 13.0, color, Align::Center);
         }

@@ -1,0 +1,525 @@
+//! Scene 6, gimbal lock: the rings follow the Euler order, the lock at a middle angle of +-90
+//! degrees makes the first and third rings turn about one axis, a quaternion turns where the
+//! locked gimbal cannot, and Euler-angle interpolation strays from slerp. Expected values are
+//! derived by hand (in the comments) or taken from glam as an oracle.
+
+mod common;
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use common::*;
+use glam::{DQuat, DVec3, EulerRot};
+use quaternion_playground::euler::{to_euler, EulerOrder, ORDER_NAMES};
+use quaternion_playground::picture::Shape;
+use quaternion_playground::scene::ROTATION_AXIS_COLOR;
+use quaternion_playground::scenes::gimbal::*;
+use quaternion_playground::MathError;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+const W: f64 = 480.0;
+const H: f64 = 480.0;
+
+fn deg(d: f64) -> f64 {
+    d * PI / 180.0
+}
+
+fn gimbal(order: &str, angles: [f64; 3]) -> Gimbal {
+    let mut g = Gimbal::default();
+    g.set_order(order).expect("a known order");
+    g.set_angles(angles).expect("finite angles");
+    g
+}
+
+/// The angle of the rotation taking `p` to `q` (unit quaternions): `2 acos |p . q|`.
+fn rotation_between(p: DQuat, q: DQuat) -> f64 {
+    2.0 * p.dot(q).abs().min(1.0).acos()
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn rings_multiply_to_the_orientation_of_every_order_as_glam_computes_it() {
+    let mut rng = Rng::new(6);
+    for name in ORDER_NAMES {
+        let order = EulerOrder::parse(name).expect("known");
+        for _ in 0..20 {
+            let angles = [
+                rng.range(-3.0, 3.0),
+                rng.range(-3.0, 3.0),
+                rng.range(-3.0, 3.0),
+            ];
+            let g = gimbal(name, angles);
+            let oracle = DQuat::from_euler(order.to_glam(), angles[0], angles[1], angles[2]);
+            assert_same_rotation(
+                &format!("{name}: inner ring frame F_2 = q"),
+                g.rings().frames[2],
+                oracle,
+                1e-12,
+            );
+            assert_same_rotation(
+                &format!("{name}: orientation"),
+                g.orientation(),
+                oracle,
+                1e-12,
+            );
+        }
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn intrinsic_outer_ring_turns_by_a_and_extrinsic_outer_ring_by_c() {
+    // Intrinsic YXZ: q = q_y(a) q_x(b) q_z(c), outer ring a about y.
+    let r = gimbal("YXZ", [0.1, 0.2, 0.3]).rings();
+    assert_eq!(r.axes, [1, 0, 2]);
+    assert_eq!(r.angle_of, [0, 1, 2]);
+    // Extrinsic XYZEx = intrinsic ZYX with the angles reversed: q = q_z(c) q_y(b) q_x(a).
+    let r = gimbal("XYZEx", [0.1, 0.2, 0.3]).rings();
+    assert_eq!(r.axes, [2, 1, 0]);
+    assert_eq!(r.angle_of, [2, 1, 0]);
+    assert_vec3(
+        "the outer ring's axis is the fixed world z",
+        r.world_axes[0],
+        DVec3::Z,
+        0.0,
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn at_pitch_90_the_first_and_third_rings_turn_about_the_same_axis() {
+    // YXZ at (30, 90, 0) degrees: the outer axis is y; the inner axis is
+    // Ry(30) Rx(90) e_z = Ry(30) (0, -1, 0) = (0, -1, 0): the same line, opposite sense.
+    let g = gimbal("YXZ", [deg(30.0), deg(90.0), 0.0]);
+    assert_eq!(g.lock(), Lock::Locked);
+    let axes = g.slider_axes();
+    assert_vec3("a turns about y", axes[0], DVec3::Y, 1e-15);
+    assert_vec3("c turns about -y", axes[2], -DVec3::Y, 1e-15);
+    // The middle axis is Ry(30) e_x = (cos 30, 0, -sin 30).
+    assert_vec3(
+        "b turns about Ry(30) x",
+        axes[1],
+        DVec3::new(deg(30.0).cos(), 0.0, -deg(30.0).sin()),
+        1e-15,
+    );
+    // Rings are drawn perpendicular to their axes and centred at the origin, so parallel axes
+    // mean the outer and inner rings are coplanar.
+    let w = g.rings().world_axes;
+    assert_close(
+        "outer and inner ring normals are parallel",
+        w[0].cross(w[2]).length(),
+        0.0,
+        1e-15,
+    );
+    assert_close("lock distance", g.lock_distance(), 0.0, 1e-15);
+    assert!(
+        g.angles_back().expect("unit").gimbal_lock,
+        "the core's to_euler agrees"
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn at_the_lock_changing_a_or_changing_c_gives_the_same_motion() {
+    // Ry(a) Rx(90) Rz(c) = Ry(a) Ry(-c) Rx(90) (as Rx(90) Rz(c) Rx(-90) turns about
+    // Rx(90) e_z = -e_y), so only a - c matters: (a + d, 90, c) and (a, 90, c - d) agree.
+    let order = EulerRot::YXZ;
+    for d in [0.1, 0.7, -1.3] {
+        let via_a = gimbal("YXZ", [0.4 + d, FRAC_PI_2, -0.2]).orientation();
+        let via_c = gimbal("YXZ", [0.4, FRAC_PI_2, -0.2 - d]).orientation();
+        assert_same_rotation("a + d equals c - d", via_a, via_c, 1e-15);
+        assert_same_rotation(
+            "glam agrees",
+            via_a,
+            DQuat::from_euler(order, 0.4 + d - (-0.2), FRAC_PI_2, 0.0),
+            1e-15,
+        );
+    }
+    // Away from the lock the two motions differ: b = 60 degrees.
+    let via_a = gimbal("YXZ", [0.5, deg(60.0), 0.0]).orientation();
+    let via_c = gimbal("YXZ", [0.4, deg(60.0), -0.1]).orientation();
+    assert!(
+        rotation_between(via_a, via_c) > 0.05,
+        "free: a and c turn about different axes"
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn lock_uses_the_cores_tolerance_and_near_means_within_5_degrees() {
+    let at = |b: f64| gimbal("ZYX", [0.3, b, 0.2]);
+    assert_eq!(
+        at(FRAC_PI_2 + 1e-9).lock(),
+        Lock::Locked,
+        "|cos b| = 1e-9 < 1e-7"
+    );
+    assert_eq!(at(-FRAC_PI_2).lock(), Lock::Locked, "pitch -90 locks too");
+    assert_eq!(at(FRAC_PI_2 - 1e-3).lock(), Lock::Near, "0.06 degrees away");
+    assert_eq!(at(deg(84.0)).lock(), Lock::Free, "6 degrees away");
+    for b in [FRAC_PI_2 + 1e-9, FRAC_PI_2 - 1e-3, 1.0] {
+        let g = at(b);
+        let flag = to_euler(g.orientation(), g.order())
+            .expect("unit")
+            .gimbal_lock;
+        assert_eq!(
+            flag,
+            g.lock() == Lock::Locked,
+            "b = {b}: the scene and to_euler agree"
+        );
+    }
+    // asin |cos b| is the distance from +-90 degrees: b = 60 is 30 away.
+    assert_close(
+        "distance from the lock",
+        at(deg(60.0)).lock_distance(),
+        deg(30.0),
+        1e-14,
+    );
+    // Proper Euler orders lock at b = 0 or 180 (first and last axis the same).
+    assert_eq!(gimbal("ZXZ", [0.3, 0.0, 0.2]).lock(), Lock::Locked);
+    assert_eq!(gimbal("ZXZ", [0.3, FRAC_PI_2, 0.2]).lock(), Lock::Free);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_lost_axis_is_perpendicular_to_the_outer_and_middle_ring_axes() {
+    // YXZ at (30, 90, 0): n = y x (cos 30, 0, -sin 30) = (-sin 30, 0, -cos 30).
+    let g = gimbal("YXZ", [deg(30.0), deg(90.0), 0.0]);
+    let n = g.lost_axis();
+    assert_vec3(
+        "lost axis",
+        n,
+        DVec3::new(-deg(30.0).sin(), 0.0, -deg(30.0).cos()),
+        1e-15,
+    );
+    for axis in g.slider_axes() {
+        assert_close("no slider turns about n", axis.dot(n), 0.0, 1e-15);
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn a_10_degree_quaternion_turn_at_the_lock_makes_two_euler_angles_jump_90_degrees() {
+    // From YXZ (30, 90, 0) turn 10 degrees about n = Ry(30) (-e_z):
+    // q' = Ry(30) Rz(-10) Ry(-30) Ry(30) Rx(90) = Ry(30) Rz(-10) Rx(90), and
+    // Rz(-10) Rx(90) = Ry(-90) Rx(80) Rz(-90) (both send e_z to (-sin 10, -cos 10, 0) and e_x to
+    // (cos 10, -sin 10, 0)). So the angles become (-60, 80, -90): jumps (-90, -10, -90).
+    let mut g = gimbal("YXZ", [deg(30.0), deg(90.0), 0.0]);
+    let before = g.orientation();
+    let n = g.lost_axis();
+    let turn = g.turn_by_quaternion(deg(10.0)).expect("finite");
+    assert_all_close(
+        "jumps of a, b, c",
+        &turn.jumps,
+        &[deg(-90.0), deg(-10.0), deg(-90.0)],
+        1e-12,
+    );
+    assert_all_close(
+        "new angles",
+        &g.angles(),
+        &[deg(-60.0), deg(80.0), deg(-90.0)],
+        1e-12,
+    );
+    assert_same_rotation(
+        "q' = rotation_axis(n, 10) q (glam)",
+        g.orientation(),
+        DQuat::from_axis_angle(n, deg(10.0)) * before,
+        1e-12,
+    );
+    assert_close(
+        "the quaternion itself moved only 10 degrees",
+        rotation_between(before, g.orientation()),
+        deg(10.0),
+        1e-12,
+    );
+    assert_eq!(g.last_turn(), Some(turn));
+    g.set_angles([0.0; 3]).expect("finite");
+    assert_eq!(g.last_turn(), None, "a new pose forgets the turn");
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn changing_the_order_keeps_the_orientation_and_rearranges_the_rings() {
+    let mut rng = Rng::new(66);
+    let mut g = gimbal("YXZ", [0.4, -0.3, 1.1]);
+    for _ in 0..30 {
+        let name = ORDER_NAMES[(rng.next_u64() % 24) as usize];
+        let before = g.orientation();
+        g.set_order(name).expect("known");
+        assert_eq!(g.order().name(), name);
+        assert_same_rotation(
+            &format!("pose kept in {name}"),
+            g.orientation(),
+            before,
+            1e-9,
+        );
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn euler_interpolation_lerps_each_angle_while_slerp_takes_the_short_way() {
+    // The default start and end (YXZ): (-90, 80, 90) and (90, 80, -90). By hand
+    // R0^-1 R1 = Rz(-90) Rx(-80) Ry(180) Rx(80) Rz(-90) = Ry(2 * 80 + 180): 20 degrees apart.
+    let mut g = Gimbal::default();
+    let q0 = DQuat::from_euler(EulerRot::YXZ, deg(-90.0), deg(80.0), deg(90.0));
+    let q1 = DQuat::from_euler(EulerRot::YXZ, deg(90.0), deg(80.0), deg(-90.0));
+    assert_close(
+        "start and end are 20 degrees apart",
+        rotation_between(q0, q1),
+        deg(20.0),
+        1e-12,
+    );
+    g.set_t(0.25).expect("finite");
+    assert!(g.interpolating());
+    assert_all_close(
+        "each angle lerped: start + t (end - start)",
+        &g.angles(),
+        &[deg(-45.0), deg(80.0), deg(45.0)],
+        1e-15,
+    );
+    assert_same_rotation(
+        "slerp as glam computes it",
+        g.slerp_at(0.25).expect("unit"),
+        q0.slerp(q1, 0.25),
+        1e-12,
+    );
+    // Halfway the Euler path is at (0, 80, 0), while slerp is 10 degrees from both ends: they
+    // differ by a half turn (glam as the oracle of both).
+    let expected = rotation_between(
+        DQuat::from_euler(EulerRot::YXZ, 0.0, deg(80.0), 0.0),
+        q0.slerp(q1, 0.5),
+    );
+    assert_close(
+        "gap at t = 1/2",
+        g.interpolation_gap(0.5).expect("unit"),
+        expected,
+        1e-9,
+    );
+    assert!(
+        expected > deg(170.0),
+        "the Euler path strays far: {expected}"
+    );
+    assert_close(
+        "no gap at the ends",
+        g.interpolation_gap(1.0).expect("unit"),
+        0.0,
+        1e-7,
+    );
+    assert_eq!(g.set_t(7.0), Ok(()));
+    assert_close("t is clamped to [0, 1]", g.t(), 1.0, 0.0);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn playing_goes_back_and_forth_between_t_0_and_1_at_a_quarter_per_second() {
+    let mut g = Gimbal::default();
+    g.advance(1.0).expect("finite");
+    assert_close("paused: t stays", g.t(), 0.0, 0.0);
+    g.set_playing(true);
+    for _ in 0..3 {
+        g.advance(1.0).expect("finite");
+    }
+    assert_close("3 s at 0.25/s", g.t(), 0.75, 1e-15);
+    g.advance(1.0).expect("finite");
+    g.advance(0.5).expect("finite");
+    assert_close("bounced at 1: 1 - 0.125", g.t(), 0.875, 1e-15);
+    assert_all_close(
+        "the pose follows the Euler lerp",
+        &g.angles(),
+        &g.euler_at(0.875),
+        0.0,
+    );
+    g.set_angles([0.0; 3]).expect("finite");
+    assert!(
+        !g.playing() && !g.interpolating(),
+        "moving a ring stops the interpolation"
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn angles_are_kept_in_minus_pi_to_pi() {
+    let g = gimbal("XYZ", [deg(270.0), deg(-180.0), deg(540.0)]);
+    assert_all_close("wrapped", &g.angles(), &[deg(-90.0), PI, PI], 1e-12);
+    assert_close("wrap_angle(pi) stays pi", wrap_angle(PI), PI, 0.0);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn bad_input_keeps_the_last_good_state() {
+    let mut g = gimbal("ZYX", [0.1, 0.2, 0.3]);
+    let before = g.clone();
+    assert!(matches!(
+        g.set_angles([0.0, f64::NAN, 0.0]),
+        Err(MathError::NotFinite { .. })
+    ));
+    assert!(matches!(
+        g.set_order("XYW"),
+        Err(MathError::UnknownEulerOrder { .. })
+    ));
+    assert_eq!(g.set_axis_angle(DVec3::ZERO, 1.0), Err(MathError::ZeroAxis));
+    assert!(g.set_axis_angle(DVec3::X, f64::INFINITY).is_err());
+    assert!(g.set_t(f64::NAN).is_err());
+    assert!(g.set_start([f64::INFINITY, 0.0, 0.0]).is_err());
+    assert!(g.set_end([0.0, 0.0, f64::NEG_INFINITY]).is_err());
+    assert!(g.turn_by_quaternion(f64::NAN).is_err());
+    assert!(g.advance(f64::NAN).is_err());
+    assert_eq!(g, before, "nothing changed");
+    assert!(matches!(
+        g.frame(0.0, H),
+        Err(MathError::NotPositive { .. })
+    ));
+    assert!(g.frame(W, f64::NAN).is_err());
+}
+
+fn polylines_of(drawn: &[quaternion_playground::picture::Drawn], color: [u8; 3]) -> usize {
+    drawn
+        .iter()
+        .filter(|d| matches!(d.shape, Shape::Polyline { .. }))
+        .filter(|d| d.paint.stroke.map(|s| s.0) == Some(color))
+        .count()
+}
+
+fn texts(drawn: &[quaternion_playground::picture::Drawn]) -> Vec<String> {
+    drawn
+        .iter()
+        .filter_map(|d| match &d.shape {
+            Shape::Text { text, .. } => Some(text.clone()),
+            _ => None,
+        })
+        .collect()
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn frame_draws_sorted_rings_a_legend_and_at_the_lock_a_banner_and_the_lost_axis() {
+    let free = gimbal("YXZ", [0.3, 0.4, 0.5]).frame(W, H).expect("draws");
+    assert!(
+        free.windows(2).all(|w| w[0].depth >= w[1].depth),
+        "sorted far to near"
+    );
+    let legend = texts(&free);
+    for line in [
+        "outer ring: a about Y",
+        "middle ring: b about X",
+        "inner ring: c about Z",
+    ] {
+        assert!(
+            legend.iter().any(|t| t == line),
+            "legend {line:?} in {legend:?}"
+        );
+    }
+    assert!(!legend.iter().any(|t| t.contains("GIMBAL LOCK")));
+    assert_eq!(
+        polylines_of(&free, ROTATION_AXIS_COLOR),
+        0,
+        "no lost axis when free"
+    );
+
+    let locked = gimbal("YXZ", [0.3, FRAC_PI_2, 0.5])
+        .frame(W, H)
+        .expect("draws");
+    let words = texts(&locked);
+    assert!(
+        words.iter().any(|t| t.starts_with("GIMBAL LOCK")),
+        "{words:?}"
+    );
+    assert!(words.iter().any(|t| t == "lost"));
+    assert!(
+        polylines_of(&locked, ROTATION_AXIS_COLOR) > 0,
+        "the lost axis is drawn"
+    );
+
+    let mut g = Gimbal::default();
+    g.set_t(0.3).expect("finite");
+    let interpolating = g.frame(W, H).expect("draws");
+    assert!(
+        polylines_of(&interpolating, EULER_COLOR) >= 48,
+        "the Euler path"
+    );
+    assert!(
+        polylines_of(&interpolating, SLERP_COLOR) >= 48,
+        "the slerp path"
+    );
+    assert!(texts(&interpolating).iter().any(|t| t.starts_with("slerp")));
+    let extrinsic = gimbal("XYZEx", [0.3, 0.4, 0.5]).frame(W, H).expect("draws");
+    assert!(texts(&extrinsic)
+        .iter()
+        .any(|t| t == "outer ring: c about Z"));
+    // Every point lies inside the viewport, so nothing is cut off.
+    for d in &free {
+        if let Shape::Polyline { points } = &d.shape {
+            for p in points {
+                assert!(
+                    p[0] > 0.0 && p[0] < W && p[1] > 0.0 && p[1] < H,
+                    "{p:?} outside"
+                );
+            }
+        }
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+mod in_the_browser {
+    use super::*;
+    use quaternion_playground::bindings::GimbalScene;
+    use quaternion_playground::picture::BACKGROUND;
+    use wasm_bindgen::JsCast;
+    use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+    fn canvas(width: u32, height: u32) -> CanvasRenderingContext2d {
+        let document = web_sys::window()
+            .expect("window")
+            .document()
+            .expect("document");
+        let canvas: HtmlCanvasElement = document
+            .create_element("canvas")
+            .expect("canvas")
+            .dyn_into()
+            .expect("a canvas");
+        canvas.set_width(width);
+        canvas.set_height(height);
+        canvas
+            .get_context("2d")
+            .expect("2d")
+            .expect("2d context")
+            .dyn_into()
+            .expect("a 2d context")
+    }
+
+    fn pixel(ctx: &CanvasRenderingContext2d, x: f64, y: f64) -> [u8; 3] {
+        let data = ctx
+            .get_image_data(x.round(), y.round(), 1.0, 1.0)
+            .expect("pixels")
+            .data();
+        [data[0], data[1], data[2]]
+    }
+
+    #[wasm_bindgen_test]
+    fn gimbal_scene_draws_the_outer_ring_in_the_colour_of_its_axis() {
+        let ctx = canvas(W as u32, H as u32);
+        let mut scene = GimbalScene::new(ctx.clone(), W, H, 1.0)
+            .map_err(|_| "new")
+            .expect("a scene");
+        // XYZ at rest: the outer ring turns about x, so it lies in the y-z plane. Orbit the
+        // camera onto the +x axis (yaw pi/2, pitch 0) so that ring faces the camera as a circle.
+        scene.set_order("XYZ").map_err(|_| "order").expect("known");
+        scene
+            .set_angles(0.0, 0.0, 0.0)
+            .map_err(|_| "angles")
+            .expect("finite");
+        scene.reset_camera();
+        let camera_yaw = 0.6_f64;
+        scene
+            .orbit(FRAC_PI_2 - camera_yaw, -0.45)
+            .map_err(|_| "orbit")
+            .expect("finite");
+        scene.draw().map_err(|_| "draw").expect("draws");
+        assert_eq!(
+            pixel(&ctx, 2.0, H - 2.0),
+            BACKGROUND,
+            "corner shows the background"
+        );
+        // Camera on +x looking at the origin: the outer ring (radius 1.9) passes straight above
+        // the centre at 1.9 world units, focal / distance pixels per unit.
+        let camera = default_camera();
+        let focal = 0.5 * H / (0.5 * camera.fov).tan();
+        let top = H / 2.0 - focal * RING_RADII[0] / camera.distance;
+        let rgb = pixel(&ctx, W / 2.0, top);
+        assert!(
+            rgb[0] > rgb[1] && rgb[0] > rgb[2],
+            "outer ring about x is red there: {rgb:?}"
+        );
+        assert!(scene.set_angles(f64::NAN, 0.0, 0.0).is_err(), "NaN refused");
+        assert!(scene.set_order("nope").is_err(), "unknown order refused");
+        assert_eq!(scene.order(), "XYZ");
+    }
+}
