@@ -355,10 +355,11 @@ fn bad_input_keeps_the_last_good_state() {
     assert!(g.advance(f64::NAN).is_err());
     assert_eq!(g, before, "nothing changed");
     assert!(matches!(
-        g.frame(0.0, H),
+        g.frame(0.0, H, 1.0),
         Err(MathError::NotPositive { .. })
     ));
-    assert!(g.frame(W, f64::NAN).is_err());
+    assert!(g.frame(W, f64::NAN, 1.0).is_err());
+    assert!(g.frame(W, H, 0.0).is_err(), "emphasis must be positive");
 }
 
 fn polylines_of(drawn: &[quaternion_playground::picture::Drawn], color: [u8; 3]) -> usize {
@@ -381,7 +382,9 @@ fn texts(drawn: &[quaternion_playground::picture::Drawn]) -> Vec<String> {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn frame_draws_sorted_rings_a_legend_and_at_the_lock_a_banner_and_the_lost_axis() {
-    let free = gimbal("YXZ", [0.3, 0.4, 0.5]).frame(W, H).expect("draws");
+    let free = gimbal("YXZ", [0.3, 0.4, 0.5])
+        .frame(W, H, 1.0)
+        .expect("draws");
     assert!(
         free.windows(2).all(|w| w[0].depth >= w[1].depth),
         "sorted far to near"
@@ -405,7 +408,7 @@ fn frame_draws_sorted_rings_a_legend_and_at_the_lock_a_banner_and_the_lost_axis(
     );
 
     let locked = gimbal("YXZ", [0.3, FRAC_PI_2, 0.5])
-        .frame(W, H)
+        .frame(W, H, 1.0)
         .expect("draws");
     let words = texts(&locked);
     assert!(
@@ -420,7 +423,7 @@ fn frame_draws_sorted_rings_a_legend_and_at_the_lock_a_banner_and_the_lost_axis(
 
     let mut g = Gimbal::default();
     g.set_t(0.3).expect("finite");
-    let interpolating = g.frame(W, H).expect("draws");
+    let interpolating = g.frame(W, H, 1.0).expect("draws");
     assert!(
         polylines_of(&interpolating, EULER_COLOR) >= 48,
         "the Euler path"
@@ -430,7 +433,9 @@ fn frame_draws_sorted_rings_a_legend_and_at_the_lock_a_banner_and_the_lost_axis(
         "the slerp path"
     );
     assert!(texts(&interpolating).iter().any(|t| t.starts_with("slerp")));
-    let extrinsic = gimbal("XYZEx", [0.3, 0.4, 0.5]).frame(W, H).expect("draws");
+    let extrinsic = gimbal("XYZEx", [0.3, 0.4, 0.5])
+        .frame(W, H, 1.0)
+        .expect("draws");
     assert!(texts(&extrinsic)
         .iter()
         .any(|t| t == "outer ring: c about Z"));

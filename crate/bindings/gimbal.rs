@@ -297,7 +297,10 @@ impl GimbalScene {
     /// Draws the current state.
     pub fn draw(&self) -> Result<(), JsError> {
         let v = self.surface.view;
-        let drawn = self.gimbal.frame(v.width, v.height).map_err(js)?;
+        let drawn = self
+            .gimbal
+            .frame(v.width, v.height, v.emphasis)
+            .map_err(js)?;
         self.surface.paint(&drawn)
     }
 }

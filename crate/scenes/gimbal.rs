@@ -17,7 +17,7 @@ use std::f64::consts::{PI, TAU};
 
 use glam::{DQuat, DVec3};
 
-use crate::error::{finite, MathResult};
+use crate::error::{finite, MathError, MathResult};
 use crate::euler::{from_euler, to_euler, EulerAngles, EulerOrder, GIMBAL_LOCK_TOLERANCE};
 use crate::interpolation::{slerp, Path};
 use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape, BACKGROUND};
@@ -513,10 +513,18 @@ impl Gimbal {
 
     /// The shapes of one frame on a `width` x `height` viewport (CSS pixels), sorted far to near:
     /// the stand, the three rings with their axles, the cube with its body axes, the lost axis
-    /// near the lock, the interpolation paths while interpolating, and a legend.
-    /// Errors: a viewport that is not positive gives [`MathError::NotPositive`].
-    pub fn frame(&self, width: f64, height: f64) -> MathResult<Vec<Drawn>> {
+    /// near the lock, the interpolation paths while interpolating, and a legend. `emphasis` is
+    /// the renderer's text scale (1 normally, larger in a lecture hall); the legend's lines are
+    /// spaced by it so they never overlap.
+    /// Errors: a viewport or emphasis that is not positive gives [`MathError::NotPositive`].
+    pub fn frame(&self, width: f64, height: f64, emphasis: f64) -> MathResult<Vec<Drawn>> {
         check_viewport(width, height, 1.0)?;
+        if finite("the emphasis", emphasis)? <= 0.0 {
+            return Err(MathError::NotPositive {
+                what: "the emphasis".to_string(),
+            });
+        }
+        let line = 19.0 * emphasis;
         let mut pen = Pen {
             camera: self.camera,
             width,
@@ -599,14 +607,14 @@ impl Gimbal {
         }
 
         if self.interpolating {
-            self.interpolation_shapes(&mut pen, q)?;
+            self.interpolation_shapes(&mut pen, q, line)?;
         }
 
         // The legend, in front of everything: which ring turns by which angle about which axis.
         for n in 0..3 {
             pen.text(
                 -1e6,
-                [12.0, 18.0 + 19.0 * n as f64],
+                [12.0, 0.95 * line + line * n as f64],
                 &format!(
                     "{} ring: {} about {}",
                     RING_NAMES[n], letters[n], AXIS_NAMES[rings.axes[n]]
@@ -617,25 +625,25 @@ impl Gimbal {
             );
         }
         let banner = match lock {
-            Lock::Locked => Some(format!(
-                "GIMBAL LOCK: {} and {} turn about one axis",
-                letters[0], letters[2]
-            )),
-            Lock::Near => Some(format!(
-                "near gimbal lock: {} and {} almost share an axis",
-                letters[0], letters[2]
-            )),
+            Lock::Locked => Some(("GIMBAL LOCK", "turn about one axis")),
+            Lock::Near => Some(("near gimbal lock", "turn about almost one axis")),
             Lock::Free => None,
         };
-        if let Some(text) = banner {
-            pen.text(
-                -1e6,
-                [0.5 * width, height - 20.0],
-                &text,
-                15.0,
-                ROTATION_AXIS_COLOR,
-                Align::Center,
-            );
+        if let Some((title, rest)) = banner {
+            let detail = format!("{} and {} {rest}", letters[0], letters[2]);
+            for (n, (text, size)) in [(title, 16.0), (detail.as_str(), 13.0)]
+                .into_iter()
+                .enumerate()
+            {
+                pen.text(
+                    -1e6,
+                    [0.5 * width, height - 2.1 * line + line * n as f64],
+                    text,
+                    size,
+                    ROTATION_AXIS_COLOR,
+                    Align::Center,
+                );
+            }
         }
 
         let mut drawn = pen.drawn;
@@ -643,7 +651,7 @@ impl Gimbal {
         Ok(drawn)
     }
 
-    fn interpolation_shapes(&self, pen: &mut Pen, q: DQuat) -> MathResult<()> {
+    fn interpolation_shapes(&self, pen: &mut Pen, q: DQuat, line: f64) -> MathResult<()> {
         let axis = self.traced_axis()?;
         let tip = unit(axis) * TRACE_RADIUS;
         let mut euler = Vec::with_capacity(PATH_SAMPLES + 1);
@@ -703,7 +711,7 @@ impl Gimbal {
         {
             pen.text(
                 -1e6,
-                [right, 18.0 + 19.0 * n as f64],
+                [right, 0.95 * line + line * n as f64],
                 &text,
                 13.0,
                 color,
