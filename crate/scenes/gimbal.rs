@@ -809,8 +809,9 @@ impl Pen {
             let light = 0.5 + 0.25 * (nearness + 1.0);
             let points = vec![[pa.x, pa.y], [pb.x, pb.y]];
             if glow {
+                // Far behind its own ring, so no glow piece covers a neighbouring ring piece.
                 self.drawn.push(Drawn {
-                    depth: depth + 1e-4,
+                    depth: depth + 0.3,
                     shape: Shape::Polyline {
                         points: points.clone(),
                     },
@@ -824,8 +825,9 @@ impl Pen {
                 },
                 paint: Paint::stroke(shaded(color, light), 7.0),
             });
+            // Ahead of its neighbours, so the highlight runs unbroken along the ring.
             self.drawn.push(Drawn {
-                depth: depth - 1e-4,
+                depth: depth - 0.02,
                 shape: Shape::Polyline { points },
                 paint: Paint::stroke(lighten(shaded(color, light), 0.4), 2.0),
             });
