@@ -45,7 +45,7 @@ const STAND: f64 = 2.3;
 /// outer ring, so the two paths stand clear of the rings).
 const TRACE_RADIUS: f64 = 2.15;
 /// Pieces per ring; each sorts on its own, so rings pass in front of and behind each other.
-const RING_SEGMENTS: usize = 72;
+const RING_SEGMENTS: usize = 60;
 /// Samples of each interpolation path.
 const PATH_SAMPLES: usize = 48;
 
