@@ -16,6 +16,7 @@
 pub mod algebra;
 mod api;
 pub mod axis_angle;
+pub mod gimbal;
 pub mod spin;
 pub mod surface;
 
@@ -24,4 +25,5 @@ pub use api::*;
 #[allow(unused_imports)]
 pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, vector};
 pub use axis_angle::AxisAngleScene;
+pub use gimbal::GimbalScene;
 pub use spin::SpinScene;

@@ -4,3 +4,4 @@
 //! classes in [`crate::bindings`] wrap these for JavaScript.
 pub mod algebra;
 pub mod axis_angle;
+pub mod gimbal;

@@ -3,5 +3,6 @@
 // (`frame` runs one update and draw, for measuring the frame time).
 import algebra from './algebra.js';
 import axisAngle from './axis-angle.js';
+import gimbal from './gimbal.js';
 
-export const SCENES = [algebra, axisAngle];
+export const SCENES = [algebra, axisAngle, gimbal];
