@@ -11,6 +11,50 @@ fn css(color: Rgb) -> String {
     format!("rgb({}, {}, {})", color[0], color[1], color[2])
 }
 
+/// The canvas state last set, so that a frame of hundreds of shapes crosses into the browser
+/// only when a colour, opacity or width actually changes.
+#[derive(Default)]
+struct Pen {
+    fill: Option<Rgb>,
+    stroke: Option<Rgb>,
+    alpha: Option<f64>,
+    width: Option<f64>,
+    dashed: Option<bool>,
+    /// Bold, and the size in tenths of a pixel.
+    font: Option<(bool, i64)>,
+    align: Option<Align>,
+}
+
+impl Pen {
+    fn fill(&mut self, ctx: &CanvasRenderingContext2d, color: Rgb) {
+        if self.fill != Some(color) {
+            ctx.set_fill_style_str(&css(color));
+            self.fill = Some(color);
+        }
+    }
+
+    fn stroke(&mut self, ctx: &CanvasRenderingContext2d, color: Rgb) {
+        if self.stroke != Some(color) {
+            ctx.set_stroke_style_str(&css(color));
+            self.stroke = Some(color);
+        }
+    }
+
+    fn alpha(&mut self, ctx: &CanvasRenderingContext2d, alpha: f64) {
+        if self.alpha != Some(alpha) {
+            ctx.set_global_alpha(alpha);
+            self.alpha = Some(alpha);
+        }
+    }
+
+    fn width(&mut self, ctx: &CanvasRenderingContext2d, width: f64) {
+        if self.width != Some(width) {
+            ctx.set_line_width(width);
+            self.width = Some(width);
+        }
+    }
+}
+
 /// How the whole picture is drawn: the viewport and an emphasis factor for line widths and
 /// text sizes (1 normally; larger in the playground's lecture-hall mode).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -71,6 +115,7 @@ fn path(ctx: &CanvasRenderingContext2d, shape: &Shape) -> Result<(), JsValue> {
 
 fn paint_text(
     ctx: &CanvasRenderingContext2d,
+    pen: &mut Pen,
     shape: &Shape,
     paint: &Paint,
     emphasis: f64,
@@ -85,25 +130,32 @@ fn paint_text(
     else {
         return Ok(());
     };
-    ctx.set_font(&format!(
-        "{}{:.1}px system-ui, sans-serif",
-        if *bold { "bold " } else { "" },
-        size * emphasis
-    ));
-    ctx.set_text_align(match align {
-        Align::Left => "left",
-        Align::Center => "center",
-        Align::Right => "right",
-    });
+    let font = (*bold, (size * emphasis * 10.0).round() as i64);
+    if pen.font != Some(font) {
+        ctx.set_font(&format!(
+            "{}{:.1}px system-ui, sans-serif",
+            if *bold { "bold " } else { "" },
+            font.1 as f64 / 10.0
+        ));
+        pen.font = Some(font);
+    }
+    if pen.align != Some(*align) {
+        ctx.set_text_align(match align {
+            Align::Left => "left",
+            Align::Center => "center",
+            Align::Right => "right",
+        });
+        pen.align = Some(*align);
+    }
     if let Some((color, alpha, width)) = paint.stroke {
-        ctx.set_global_alpha(alpha);
-        ctx.set_stroke_style_str(&css(color));
-        ctx.set_line_width(width * emphasis);
+        pen.alpha(ctx, alpha);
+        pen.stroke(ctx, color);
+        pen.width(ctx, width * emphasis);
         ctx.stroke_text(text, at[0], at[1])?;
     }
     if let Some((color, alpha)) = paint.fill {
-        ctx.set_global_alpha(alpha);
-        ctx.set_fill_style_str(&css(color));
+        pen.alpha(ctx, alpha);
+        pen.fill(ctx, color);
         ctx.fill_text(text, at[0], at[1])?;
     }
     Ok(())
@@ -128,22 +180,31 @@ pub fn draw(
         &JsValue::from_f64(5.0 * view.emphasis),
     );
     let solid = js_sys::Array::new();
+    ctx.set_line_dash(&solid)?;
+    let mut pen = Pen {
+        alpha: Some(1.0),
+        dashed: Some(false),
+        ..Pen::default()
+    };
     for item in drawn {
         if matches!(item.shape, Shape::Text { .. }) {
-            paint_text(ctx, &item.shape, &item.paint, view.emphasis)?;
+            paint_text(ctx, &mut pen, &item.shape, &item.paint, view.emphasis)?;
             continue;
         }
         path(ctx, &item.shape)?;
         if let Some((color, alpha)) = item.paint.fill {
-            ctx.set_global_alpha(alpha);
-            ctx.set_fill_style_str(&css(color));
+            pen.alpha(ctx, alpha);
+            pen.fill(ctx, color);
             ctx.fill();
         }
         if let Some((color, alpha, width)) = item.paint.stroke {
-            ctx.set_line_dash(if item.paint.dashed { &dash } else { &solid })?;
-            ctx.set_global_alpha(alpha);
-            ctx.set_stroke_style_str(&css(color));
-            ctx.set_line_width(width * view.emphasis);
+            if pen.dashed != Some(item.paint.dashed) {
+                ctx.set_line_dash(if item.paint.dashed { &dash } else { &solid })?;
+                pen.dashed = Some(item.paint.dashed);
+            }
+            pen.alpha(ctx, alpha);
+            pen.stroke(ctx, color);
+            pen.width(ctx, width * view.emphasis);
             ctx.stroke();
         }
     }
