@@ -1,6 +1,7 @@
 // The scenes in the lecture's order. Each module's default export is
 // `{ id, title, mount(root, { core, settings }) }`; `mount` returns `{ unmount(), frame() }`
 // (`frame` runs one update and draw, for measuring the frame time).
+import complex from './complex.js';
 import axisAngle from './axis-angle.js';
 
-export const SCENES = [axisAngle];
+export const SCENES = [complex, axisAngle];
