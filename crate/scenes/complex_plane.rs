@@ -747,14 +747,18 @@ impl ComplexPlane {
         if self.shown(Operation::Product) {
             // theta1, theta2 and theta1 + theta2 at growing radii: the angles add.
             if r.polar1.0 > 0.0 && r.polar2.0 > 0.0 {
-                // Large arcs would hide the arrows on a small canvas.
-                let arc_scale = emphasis.min(width.min(height) / 360.0).max(0.6);
+                let (rho1, rho2, rho3) = arc_radii(
+                    r.polar1.0 * s,
+                    r.polar2.0 * s,
+                    r.polar_product.0 * s,
+                    emphasis,
+                );
                 for (sweep, radius, color, text) in [
-                    (r.polar1.1, 30.0, Z1_COLOR, "θ1"),
-                    (r.polar2.1, 46.0, Z2_COLOR, "θ2"),
-                    (r.theta_sum, 62.0, PRODUCT_COLOR, "θ1+θ2"),
+                    (r.polar1.1, rho1, Z1_COLOR, "θ1"),
+                    (r.polar2.1, rho2, Z2_COLOR, "θ2"),
+                    (r.theta_sum, rho3, PRODUCT_COLOR, "θ1+θ2"),
                 ] {
-                    pen.arc(origin, radius * arc_scale, 0.0, sweep, color, text);
+                    pen.arc(origin, radius, 0.0, sweep, color, text);
                 }
             }
             pen.arrow(
@@ -774,13 +778,21 @@ impl ComplexPlane {
                 },
                 paint: Paint::stroke(Z1_COLOR, 2.0).dashed(),
             });
+            // At 60 % of the way and to the side, away from the labels at the tips.
+            let u = Pen::direction(origin, b);
+            let along = 0.6 * (b[0] - origin[0]).hypot(b[1] - origin[1]);
+            let side = 12.0 * emphasis;
+            let at = [
+                origin[0] + u[0] * along + u[1] * side,
+                origin[1] + u[1] * along - u[0] * side,
+            ];
             pen.tag(
                 1.0,
-                pen.label_point(origin, b),
+                at,
                 "z1 before",
                 lighten(Z1_COLOR, 0.2),
-                pen.label_align(origin, b),
-                13.0,
+                Align::Center,
+                12.0,
             );
             let turned = f64::from(self.turns % 4) * FRAC_PI_2;
             let sweep = if self.turns % 4 == 0 && self.turns > 0 {
@@ -788,7 +800,7 @@ impl ComplexPlane {
             } else {
                 turned
             };
-            let text = format!("×i^{}", self.turns);
+            let text = format!("×i{}", superscript(self.turns));
             pen.arc(
                 origin,
                 (0.55 * before.abs() * s).max(18.0 * emphasis),
@@ -907,6 +919,26 @@ impl ComplexPlane {
             15.0,
         );
     }
+}
+
+/// The radii (pixels) of the arcs of `theta1`, `theta2` and `theta1 + theta2`, given the
+/// lengths on screen of `z1`, `z2` and `z1 z2`: each arc about halfway along its own arrow, and
+/// always at different radii (at least 10 pixels apart, growing outwards in that order).
+pub fn arc_radii(len1: f64, len2: f64, len_product: f64, emphasis: f64) -> (f64, f64, f64) {
+    let gap = 10.0 * emphasis.max(1.0);
+    let rho1 = (0.5 * len1).clamp(14.0, 40.0 * emphasis);
+    let rho2 = (0.5 * len2).clamp(14.0, 56.0 * emphasis).max(rho1 + gap);
+    let rho3 = (0.5 * len_product).max(rho2 + gap);
+    (rho1, rho2, rho3)
+}
+
+/// `n` in superscript digits: `²` for 2.
+fn superscript(n: u32) -> String {
+    const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    n.to_string()
+        .chars()
+        .map(|c| c.to_digit(10).map_or(c, |d| DIGITS[d as usize]))
+        .collect()
 }
 
 /// A grid number: `2`, `-0.5`, `2e6`; with the unit `i`: `i`, `-i`, `2i`.

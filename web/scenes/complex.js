@@ -27,6 +27,9 @@ const PRESETS = [
   ['Reset', 'reset'],
 ];
 
+const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+const superscript = (n) => String(n).replace(/\d/g, (d) => SUPERSCRIPT[d]);
+
 const KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
 
 export default {
@@ -201,7 +204,8 @@ export default {
       setText(out['z1 z1*'], `(${c(r.z1)})(${c(r.conjugate)}) = ${c(r.z1z1Conjugate)} = |z1|² = ${fmt(r.abs1Squared)}, a real number`);
       setText(out['i²'], `i² = (0, 1)(0, 1) = ${formatPair(r.iSquared)} = ${fmt(r.iSquared[0])}`);
       if (r.turns > 0) {
-        setText(out['times i'], `z1 = (${c(r.before)}) × i^${r.turns}, i^${r.turns} = ${c(r.iPower)}: turned by ${angle(r.turnAngle)}, length unchanged`);
+        const n = superscript(r.turns);
+        setText(out['times i'], `z1 = (${c(r.before)}) × i${n}, and i${n} = ${c(r.iPower)}: turned by ${angle(r.turnAngle)}, length unchanged`);
       } else {
         setText(out['times i'], 'press “Multiply z1 by i”: each press turns z1 by a quarter turn');
       }
@@ -213,7 +217,7 @@ export default {
       const [cc, d] = r.z2;
       const [ac, bd, ad, bc, denominator, realTop, imagTop] = r.terms;
       const quotient = r.quotient
-        ? `= \\frac{${texShort(realTop)}}{${texShort(denominator)}} + \\frac{${texShort(imagTop)}}{${texShort(denominator)}}i = ${texComplex(...r.quotient)}`
+        ? `= \\frac{${texShort(realTop)}}{${texShort(denominator)}} + \\frac{${texShort(imagTop)}}{${texShort(denominator)}}i \\\\ &\\quad = ${texComplex(...r.quotient)}`
         : `= \\frac{${texShort(realTop)}}{0} + \\frac{${texShort(imagTop)}}{0}i:\\ \\text{undefined, } c^2 + d^2 = 0`;
       renderFormula(
         formulaOps,
@@ -225,7 +229,7 @@ export default {
           '&(a + bi) - (c + di) = (a - c) + (b - d)i \\\\',
           `&\\quad = (${texShort(a)} - ${texTerm(cc)}) + (${texShort(b)} - ${texTerm(d)})i = ${texComplex(...r.difference)} \\\\[6pt]`,
           '&(a + bi) * (c + di) = (ac - bd) + (ad + bc)i \\\\',
-          `&\\quad = (${texShort(ac)} - ${texTerm(bd)}) + (${texShort(ad)} + ${texTerm(bc)})i = ${texComplex(...r.product)} \\\\[6pt]`,
+          `&\\quad = (${texShort(ac)} - ${texTerm(bd)}) + (${texShort(ad)} + ${texTerm(bc)})i \\\\ &\\quad = ${texComplex(...r.product)} \\\\[6pt]`,
           '&(a + bi) \\div (c + di) = \\frac{ac + bd}{c^2 + d^2} + \\frac{bc - ad}{c^2 + d^2}i \\\\',
           `&\\quad ${quotient}`,
           '\\end{aligned}',
@@ -240,8 +244,9 @@ export default {
         [
           '\\begin{aligned}',
           '&z_1 z_2 = r_1 r_2 [\\cos(\\theta_1 + \\theta_2) + i\\sin(\\theta_1 + \\theta_2)] \\\\',
-          `&\\quad r_1 r_2 = ${texShort(r1)} \\cdot ${texShort(r2)} = ${texShort(r.r1r2)}, \\quad \\theta_1 + \\theta_2 = ${sum} = ${theta} \\\\`,
-          `&\\quad z_1 z_2 = ${texShort(r.r1r2)}\\,[\\cos ${theta} + i\\sin ${theta}] = ${texComplex(...r.product)}`,
+          `&\\quad r_1 r_2 = ${texShort(r1)} \\cdot ${texShort(r2)} = ${texShort(r.r1r2)} \\\\`,
+          `&\\quad \\theta_1 + \\theta_2 = ${sum} = ${theta} \\\\`,
+          `&\\quad z_1 z_2 = ${texShort(r.r1r2)}\\,[\\cos(${theta}) + i\\sin(${theta})] \\\\ &\\quad = ${texComplex(...r.product)}`,
           '\\end{aligned}',
         ].join('\n'),
       );
