@@ -778,13 +778,14 @@ impl ComplexPlane {
                 },
                 paint: Paint::stroke(Z1_COLOR, 2.0).dashed(),
             });
-            // At 60 % of the way and to the side, away from the labels at the tips.
+            // Near the tip, on the clockwise side (the turn goes the other way), away from
+            // the label of the tip and from the product's arcs near the origin.
             let u = Pen::direction(origin, b);
-            let along = 0.6 * (b[0] - origin[0]).hypot(b[1] - origin[1]);
-            let side = 12.0 * emphasis;
+            let along = 0.85 * (b[0] - origin[0]).hypot(b[1] - origin[1]);
+            let side = 14.0 * emphasis;
             let at = [
-                origin[0] + u[0] * along + u[1] * side,
-                origin[1] + u[1] * along - u[0] * side,
+                origin[0] + u[0] * along - u[1] * side,
+                origin[1] + u[1] * along + u[0] * side,
             ];
             pen.tag(
                 1.0,
@@ -803,7 +804,7 @@ impl ComplexPlane {
             let text = format!("×i{}", superscript(self.turns));
             pen.arc(
                 origin,
-                (0.55 * before.abs() * s).max(18.0 * emphasis),
+                (0.7 * before.abs() * s).max(18.0 * emphasis),
                 before.arg(),
                 sweep,
                 Z1_COLOR,
@@ -859,7 +860,7 @@ impl ComplexPlane {
                 if x < 16.0 * e || x > width - 16.0 * e {
                     continue;
                 }
-                pen.tag(
+                pen.plain(
                     7.5,
                     [x, origin[1] + 13.0 * e],
                     &text,
@@ -878,7 +879,7 @@ impl ComplexPlane {
                 if y < 12.0 * e || y > height - 12.0 * e {
                     continue;
                 }
-                pen.tag(
+                pen.plain(
                     7.5,
                     [origin[0] - 6.0 * e, y],
                     &text,
@@ -973,6 +974,12 @@ impl Pen {
         let mut d = Drawn::text(depth, at, text, size, color, align);
         d.paint = d.paint.with_stroke(BACKGROUND, 1.0, 4.0);
         self.out.push(d);
+    }
+
+    /// A text without the outline (cheaper to draw), for the grid numbers beside the axes.
+    fn plain(&mut self, depth: f64, at: [f64; 2], text: &str, color: Rgb, align: Align, size: f64) {
+        self.out
+            .push(Drawn::text(depth, at, text, size, color, align));
     }
 
     fn inside(&self, p: [f64; 2], margin: f64) -> bool {
