@@ -17,6 +17,7 @@ pub mod algebra;
 mod api;
 pub mod axis_angle;
 pub mod gimbal;
+pub mod complex_plane;
 pub mod spin;
 pub mod surface;
 
@@ -26,4 +27,5 @@ pub use api::*;
 pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, vector};
 pub use axis_angle::AxisAngleScene;
 pub use gimbal::GimbalScene;
+pub use complex_plane::ComplexPlaneScene;
 pub use spin::SpinScene;

@@ -5,3 +5,4 @@
 pub mod algebra;
 pub mod axis_angle;
 pub mod gimbal;
+pub mod complex_plane;

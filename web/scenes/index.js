@@ -1,8 +1,9 @@
 // The scenes in the lecture's order. Each module's default export is
 // `{ id, title, mount(root, { core, settings }) }`; `mount` returns `{ unmount(), frame() }`
 // (`frame` runs one update and draw, for measuring the frame time).
+import complex from './complex.js';
 import algebra from './algebra.js';
 import axisAngle from './axis-angle.js';
 import gimbal from './gimbal.js';
 
-export const SCENES = [algebra, axisAngle, gimbal];
+export const SCENES = [complex, algebra, axisAngle, gimbal];
