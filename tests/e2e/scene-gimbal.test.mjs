@@ -127,6 +127,7 @@ test('the interpolation preset and the t slider show the Euler lerp beside the c
       const halfStats = await canvasStats(page);
       assert.ok((await changed(page, quarter, halfStats)) > 0.005, 'the picture follows t');
 
+      await page.locator('.scene-canvas').scrollIntoViewIfNeeded();
       const box = await page.locator('.scene-canvas').boundingBox();
       await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
       await page.mouse.down();
