@@ -150,8 +150,12 @@ impl Conventions {
         finite("v y", v.y)?;
         finite("v z", v.z)?;
         let trial = Conventions { vector: v, ..*self };
-        let [a, b] = [trial.column_image(), trial.row_image()];
-        if !(a.is_finite() && b.is_finite()) {
+        let images = [
+            trial.column_image(),
+            trial.row_image(),
+            trial.quaternion_image(),
+        ];
+        if !images.iter().all(|p| p.is_finite()) {
             return Err(MathError::NotFinite {
                 what: "v' (v is too large)".to_string(),
             });
