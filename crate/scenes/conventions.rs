@@ -42,6 +42,14 @@ pub const CURL_SWEEP: f64 = 5.0 * std::f64::consts::PI / 3.0;
 /// How far below the centre of the canvas the origin is drawn, as a fraction of the shorter
 /// side.
 pub const ORIGIN_DROP: f64 = 0.06;
+/// Depth biases (world units, nearer at equal depth). Lines are sorted in pieces of different
+/// lengths, so a line along another (the rotation axis along a coordinate axis, `v` along
+/// either) needs a bias larger than a piece to stay on top along its whole length. There are
+/// no faces here, so the bias never hides anything that should show.
+const BIAS_AXIS: f64 = 0.12;
+const BIAS_PATH: f64 = 0.15;
+const BIAS_VECTOR: f64 = 0.2;
+const BIAS_LABEL: f64 = 0.6;
 /// Vectors are drawn with a length in this range (longer or shorter ones are scaled to fit).
 pub const DRAWN_LENGTH: (f64, f64) = (0.5, 1.7);
 
@@ -258,7 +266,7 @@ impl Conventions {
             let p = picture.project(e * (AXIS_LENGTH + 0.25));
             picture
                 .drawn
-                .push(label(p.depth - 0.06, [p.x, p.y], text, color));
+                .push(label(p.depth - BIAS_LABEL, [p.x, p.y], text, color));
         }
 
         // The rotation axis: through the origin, its positive direction with an arrowhead.
@@ -268,10 +276,10 @@ impl Conventions {
             shaded(ROTATION_AXIS_COLOR, 0.75),
             1.5,
         );
-        picture.arrow(DVec3::ZERO, a * 1.95, ROTATION_AXIS_COLOR, 2.0, 0.015);
+        picture.arrow(DVec3::ZERO, a * 1.95, ROTATION_AXIS_COLOR, 2.0, BIAS_AXIS);
         let tip = picture.project(a * 2.18);
         picture.drawn.push(label(
-            tip.depth - 0.06,
+            tip.depth - BIAS_LABEL,
             [tip.x, tip.y],
             "a",
             ROTATION_AXIS_COLOR,
@@ -279,13 +287,52 @@ impl Conventions {
 
         // The curled arrow of a positive angle, with "+θ" beside it.
         if let Ok(curl) = positive_curl(a, 40) {
-            picture.curve(&curl, CURL_COLOR, 2.5, true, 0.02, false);
-            // Outside the middle of the curl, away from its arrowhead.
-            let middle = curl[curl.len() / 2];
-            let outside = a * CURL_CENTRE + (middle - a * CURL_CENTRE) * 1.75;
-            let p = picture.project(outside);
+            picture.curve(&curl, CURL_COLOR, 2.5, true, BIAS_AXIS, false);
+            // Beside the curl where it is farthest from the axis on screen, so the label stays
+            // clear of the axis even when the curl is seen edge-on.
+            let (o, tip) = (picture.project(DVec3::ZERO), picture.project(a * 2.0));
+            let (ax, ay) = (tip.x - o.x, tip.y - o.y);
+            let along = ax.hypot(ay).max(1e-9);
+            // Signed distance from the axis on screen; the widest point on each side.
+            let off_axis =
+                |p: &crate::scene::Projected| ((p.x - o.x) * ay - (p.y - o.y) * ax) / along;
+            let screen: Vec<_> = curl.iter().map(|c| picture.project(*c)).collect();
+            let widest = |side: f64| {
+                screen.iter().copied().fold(screen[0], |best, p| {
+                    if side * off_axis(&p) > side * off_axis(&best) {
+                        p
+                    } else {
+                        best
+                    }
+                })
+            };
+            // Of the two sides, the one farther from the tips of v and v'.
+            let tips = [
+                picture.project(self.vector * self.drawn_scale()),
+                picture.project(self.column_image() * self.drawn_scale()),
+            ];
+            let clearance = |p: &crate::scene::Projected| {
+                tips.iter()
+                    .map(|t| (t.x - p.x).hypot(t.y - p.y))
+                    .fold(f64::INFINITY, f64::min)
+            };
+            let (left, right) = (widest(-1.0), widest(1.0));
+            let widest = if clearance(&left) > clearance(&right) {
+                left
+            } else {
+                right
+            };
+            let centre = picture.project(a * CURL_CENTRE);
+            let (dx, dy) = (widest.x - centre.x, widest.y - centre.y);
+            let d = dx.hypot(dy).max(1e-9);
+            let gap = 16.0 * emphasis;
+            let p = crate::scene::Projected {
+                x: widest.x + dx / d * gap,
+                y: widest.y + dy / d * gap,
+                depth: widest.depth,
+            };
             let mut text = Drawn::text(
-                p.depth - 0.06,
+                p.depth - BIAS_LABEL,
                 [p.x, p.y],
                 "+θ",
                 17.0,
@@ -314,16 +361,22 @@ impl Conventions {
         let moved = (image - v).length() > 1e-3 * v.length().max(1e-9);
         if v.length() > 0.0 {
             if moved {
-                picture.curve(&path, lighten(V_IMAGE_COLOR, 0.2), 1.6, true, 0.025, true);
+                picture.curve(
+                    &path,
+                    lighten(V_IMAGE_COLOR, 0.2),
+                    1.6,
+                    true,
+                    BIAS_PATH,
+                    true,
+                );
             }
-            // Biased well over the axes, since v often lies along one of them.
-            picture.arrow(DVec3::ZERO, v, V_COLOR, 3.0, 0.03);
-            picture.arrow(DVec3::ZERO, image, V_IMAGE_COLOR, 3.0, 0.035);
+            picture.arrow(DVec3::ZERO, v, V_COLOR, 3.0, BIAS_VECTOR);
+            picture.arrow(DVec3::ZERO, image, V_IMAGE_COLOR, 3.0, BIAS_VECTOR + 0.02);
         }
         for (p, color) in [(v, V_COLOR), (image, V_IMAGE_COLOR)] {
             let s = picture.project(p);
             picture.drawn.push(Drawn::dot(
-                s.depth - 4.5e-3,
+                s.depth - BIAS_VECTOR - 0.05,
                 [s.x, s.y],
                 4.0 * emphasis,
                 color,
@@ -496,7 +549,7 @@ impl Picture {
         };
         let offset = 2.2 * self.arrow;
         self.drawn.push(label(
-            tip.depth - 0.05,
+            tip.depth - BIAS_LABEL,
             [tip.x + ux * offset, tip.y + uy * offset],
             text,
             color,
