@@ -18,6 +18,7 @@ mod api;
 pub mod axis_angle;
 pub mod gimbal;
 pub mod complex_plane;
+pub mod conventions;
 pub mod spin;
 pub mod surface;
 
@@ -28,4 +29,5 @@ pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, 
 pub use axis_angle::AxisAngleScene;
 pub use gimbal::GimbalScene;
 pub use complex_plane::ComplexPlaneScene;
+pub use conventions::ConventionsScene;
 pub use spin::SpinScene;

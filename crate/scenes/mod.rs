@@ -6,3 +6,5 @@ pub mod algebra;
 pub mod axis_angle;
 pub mod gimbal;
 pub mod complex_plane;
+
+pub mod conventions;

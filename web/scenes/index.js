@@ -4,6 +4,6 @@
 import complex from './complex.js';
 import algebra from './algebra.js';
 import axisAngle from './axis-angle.js';
+import conventions from './conventions.js';
 import gimbal from './gimbal.js';
 
-export const SCENES = [complex, algebra, axisAngle, gimbal];
