@@ -1,0 +1,652 @@
+//! Scene 7, the lecture's pros and cons: "memory efficient (4 floats for any arbitrary rotation
+//! compared to 9 for a rotation matrix)", drift when many small rotations are composed in f32
+//! (and what renormalizing does), and "harder to comprehend": a quaternion's numbers decoded to
+//! an axis, an angle and Euler angles. In Chromium also the scene class's real pixels.
+
+mod common;
+
+use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI, TAU};
+
+use common::*;
+use glam::{DMat3, DQuat, DVec3, Mat3, Quat};
+use quaternion_playground::picture::{Drawn, Shape};
+use quaternion_playground::quaternion::{neg, quaternion};
+use quaternion_playground::scenes::pros_cons::*;
+use quaternion_playground::MathError;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+/// The field notes' experiment: 1e5 steps of 2 pi / 1e5 (one full turn) about (0.3, -1, 0.5).
+fn full_turn(interval: u32) -> DriftSettings {
+    DriftSettings {
+        steps: 100_000,
+        step_angle: TAU / 1e5,
+        axis: DVec3::new(0.3, -1.0, 0.5),
+        interval,
+    }
+}
+
+fn run(settings: DriftSettings) -> DriftSeries {
+    run_drift(settings).expect("a valid experiment")
+}
+
+fn last(series: &DriftSeries) -> DriftSample {
+    *series.last().expect("at least one sample")
+}
+
+fn texts(drawn: &[Drawn]) -> Vec<String> {
+    drawn
+        .iter()
+        .filter_map(|d| match &d.shape {
+            Shape::Text { text, .. } => Some(text.clone()),
+            _ => None,
+        })
+        .collect()
+}
+
+fn all_points(drawn: &[Drawn]) -> Vec<[f64; 2]> {
+    drawn
+        .iter()
+        .flat_map(|d| match &d.shape {
+            Shape::Polygon { points } | Shape::Polyline { points } => points.clone(),
+            Shape::Circle { center, .. } | Shape::Arc { center, .. } => vec![*center],
+            Shape::Text { at, .. } => vec![*at],
+        })
+        .collect()
+}
+
+// ---------------------------------------------------------------------------------------------
+// Memory
+// ---------------------------------------------------------------------------------------------
+
+#[wasm_bindgen_test(unsupported = test)]
+fn a_quaternion_is_4_floats_against_9_for_a_rotation_matrix_and_16_for_a_4x4() {
+    // By hand: an f32 is 4 bytes and an f64 8. A quaternion stores w, x, y, z: 4 floats, 16 or
+    // 32 bytes. A 3x3 matrix 9 floats: 36 or 72 bytes. A 4x4 matrix 16: 64 or 128. Euler angles
+    // 3: 12 or 24. (glam's Mat3 has no padding; only Mat3A would.)
+    let table = memory_table();
+    let expected = [
+        ("Euler angles", 3, 12, 24),
+        ("quaternion", 4, 16, 32),
+        ("3x3 matrix", 9, 36, 72),
+        ("4x4 matrix", 16, 64, 128),
+    ];
+    for (row, (name, floats, bytes32, bytes64)) in table.iter().zip(expected) {
+        assert_eq!(row.name, name);
+        assert_eq!(row.floats, floats, "{name}: floats");
+        assert_eq!(row.bytes_f32, bytes32, "{name}: bytes in f32");
+        assert_eq!(row.bytes_f64, bytes64, "{name}: bytes in f64");
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Drift
+// ---------------------------------------------------------------------------------------------
+
+#[wasm_bindgen_test(unsupported = test)]
+fn samples_are_log_spaced_from_step_1_to_step_n() {
+    assert_eq!(sample_steps(0), Vec::<u32>::new(), "no steps, no samples");
+    assert_eq!(sample_steps(1), vec![1], "one step, one sample");
+    for n in [1_000, 100_000, 1_000_000] {
+        let steps = sample_steps(n);
+        assert_eq!(steps.first(), Some(&1), "n = {n}: starts at step 1");
+        assert_eq!(steps.last(), Some(&n), "n = {n}: ends at step n");
+        assert!(steps.windows(2).all(|w| w[0] < w[1]), "n = {n}: increasing");
+        assert!(
+            (50..=SAMPLES).contains(&steps.len()),
+            "n = {n}: {} samples",
+            steps.len()
+        );
+        // Log-spaced: past the small steps (where rounding to whole steps repeats), each sample
+        // is n^(1/99) times the one before, e.g. 10^(5/99) = 1.123 for n = 1e5.
+        let ratio = (n as f64).powf(1.0 / 99.0);
+        let tail = &steps[steps.len() - 10..];
+        for w in tail.windows(2) {
+            assert_close(
+                "ratio of neighbouring samples",
+                w[1] as f64 / w[0] as f64,
+                ratio,
+                0.01,
+            );
+        }
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn no_rotation_means_no_drift() {
+    // A step by angle 0 is exactly (1, 0, 0, 0) and exactly I: products with them are exact.
+    let series = run(DriftSettings {
+        step_angle: 0.0,
+        ..full_turn(1)
+    });
+    for s in &series.samples {
+        assert_eq!(s.quaternion.raw, 0.0, "step {}", s.step);
+        assert_eq!(s.matrix.raw, 0.0, "step {}", s.step);
+        assert_eq!(s.reference, 0.0, "step {}", s.step);
+        assert_eq!(s.quaternion_angle.raw, 0.0, "step {}", s.step);
+        assert_eq!(s.matrix_angle.raw, 0.0, "step {}", s.step);
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn f32_quaternion_drifts_from_unit_length_unless_renormalized() {
+    let settings = full_turn(1);
+    let s = last(&run(settings));
+    // Oracle: the same loop written with glam alone (glam's f64 axis-angle, rounded to f32).
+    let axis = settings.axis.normalize();
+    let step = DQuat::from_axis_angle(axis, settings.step_angle).as_quat();
+    let mut q = Quat::IDENTITY;
+    for _ in 0..settings.steps {
+        q *= step;
+    }
+    let oracle = (q.as_dquat().length() - 1.0).abs();
+    // Same f32 operations in the same order on the same target: equal up to a different last
+    // bit of the rounded step, which the tolerance allows.
+    assert_close(
+        "||q| - 1| after 1e5 products",
+        s.quaternion.raw,
+        oracle,
+        0.5 * oracle,
+    );
+    assert!(
+        s.quaternion.raw > 1e-6,
+        "f32 drift after 1e5 products: {:e} (about 1e-5 to 3e-4, depending on the target)",
+        s.quaternion.raw
+    );
+    // q / |q| in f32 is unit to a few ulps (f32 epsilon 1.19e-7).
+    assert!(
+        s.quaternion.renormalized <= 3e-7,
+        "renormalized: {:e}",
+        s.quaternion.renormalized
+    );
+    assert!(s.quaternion.renormalized * 10.0 < s.quaternion.raw);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn f32_matrix_loses_orthonormality_and_gram_schmidt_restores_it() {
+    let settings = full_turn(1);
+    let s = last(&run(settings));
+    // Oracle: glam's own axis-angle matrix rounded to f32, multiplied 1e5 times.
+    let step = DMat3::from_axis_angle(settings.axis.normalize(), settings.step_angle).as_mat3();
+    let mut m = Mat3::IDENTITY;
+    for _ in 0..settings.steps {
+        m *= step;
+    }
+    let r = m.as_dmat3();
+    let oracle = (r * r.transpose() - DMat3::IDENTITY)
+        .to_cols_array()
+        .iter()
+        .fold(0.0_f64, |a, v| a.max(v.abs()));
+    // The two steps differ in their last f32 bits, so the random walks differ: same size only.
+    let ratio = s.matrix.raw / oracle;
+    assert!(
+        (0.1..=10.0).contains(&ratio),
+        "matrix drift {:e} vs glam loop {oracle:e}",
+        s.matrix.raw
+    );
+    assert!(s.matrix.raw > 1e-6, "f32 matrix drift: {:e}", s.matrix.raw);
+    assert!(
+        s.matrix.renormalized <= 1e-6,
+        "after Gram-Schmidt: {:e} (a few f32 ulps)",
+        s.matrix.renormalized
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn gram_schmidt_makes_a_sheared_matrix_a_rotation() {
+    // By hand: columns (2, 0, 0), (1, 3, 0), (0, 0, 0.5) become x = (1, 0, 0), y = (0, 1, 0)
+    // after removing the x part of (1, 3, 0), and z = (0, 0, 1).
+    let m = Mat3::from_cols(
+        glam::Vec3::new(2.0, 0.0, 0.0),
+        glam::Vec3::new(1.0, 3.0, 0.0),
+        glam::Vec3::new(0.0, 0.0, 0.5),
+    );
+    let g = gram_schmidt(m);
+    let expected = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let actual: Vec<f64> = g.to_cols_array().iter().map(|v| *v as f64).collect();
+    assert_all_close("Gram-Schmidt of a shear", &actual, &expected, 1e-7);
+    assert_eq!(orthonormality_error(Mat3::IDENTITY), 0.0);
+    // The rows of m are (2, 1, 0), (0, 3, 0), (0, 0, 0.5), so R R^T - I has the diagonal
+    // 5 - 1, 9 - 1, 0.25 - 1 and off the diagonal (0, 1) = 3: the largest is 8.
+    assert_close(
+        "the shear's error max |R R^T - I|",
+        orthonormality_error(m),
+        8.0,
+        1e-12,
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn f64_drifts_a_million_times_less_than_f32() {
+    // Field notes: f64 after 1e7 products is off by about 4e-10; after 1e5 far less.
+    let s = last(&run(full_turn(1)));
+    assert!(
+        s.reference <= 1e-10,
+        "f64 drift after 1e5 products: {:e}",
+        s.reference
+    );
+    assert!(
+        s.quaternion.raw > 1e5 * s.reference,
+        "f32 {:e} vs f64 {:e}",
+        s.quaternion.raw,
+        s.reference
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn renormalizing_fixes_the_length_not_the_angle() {
+    // q / |q| only removes the length error; the accumulated rounding of the direction stays.
+    // The exact result after n steps is the rotation by n * step about the axis.
+    let s = last(&run(full_turn(1)));
+    assert!(s.quaternion.renormalized <= 3e-7);
+    assert!(
+        s.quaternion_angle.renormalized > 1e-6,
+        "angle error after renormalizing: {:e} rad",
+        s.quaternion_angle.renormalized
+    );
+    assert!(
+        s.quaternion_angle.raw > 1e-6 && s.quaternion_angle.raw < 1e-2,
+        "angle error without: {:e} rad",
+        s.quaternion_angle.raw
+    );
+    assert!(
+        s.matrix_angle.raw > 1e-7 && s.matrix_angle.raw < 1e-2,
+        "matrix angle error: {:e} rad",
+        s.matrix_angle.raw
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn renormalizing_every_k_steps_and_never() {
+    // k = 100 divides N = 1e5, so the last step was just renormalized: unit to a few ulps.
+    let every_100 = last(&run(full_turn(100)));
+    assert!(
+        every_100.quaternion.renormalized <= 3e-7,
+        "{:e}",
+        every_100.quaternion.renormalized
+    );
+    assert!(every_100.matrix.renormalized <= 1e-6);
+    // k larger than N never renormalizes: the two copies are the same numbers.
+    let never = run(DriftSettings {
+        interval: 200_000,
+        ..full_turn(1)
+    });
+    for s in &never.samples {
+        assert_eq!(
+            s.quaternion.raw, s.quaternion.renormalized,
+            "step {}",
+            s.step
+        );
+        assert_eq!(s.matrix.raw, s.matrix.renormalized, "step {}", s.step);
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn a_bad_experiment_is_refused_and_the_last_good_one_stays() {
+    let mut scene = ProsCons::new();
+    let before = scene.series().clone();
+    let good = before.settings;
+    let cases = [
+        (
+            DriftSettings {
+                axis: DVec3::ZERO,
+                ..good
+            },
+            MathError::ZeroAxis,
+        ),
+        (
+            DriftSettings {
+                step_angle: f64::NAN,
+                ..good
+            },
+            MathError::NotFinite {
+                what: "the step angle".into(),
+            },
+        ),
+        (
+            DriftSettings { steps: 0, ..good },
+            MathError::NotPositive {
+                what: "the number of steps N".into(),
+            },
+        ),
+        (
+            DriftSettings {
+                interval: 0,
+                ..good
+            },
+            MathError::NotPositive {
+                what: "the renormalizing interval k".into(),
+            },
+        ),
+    ];
+    for (bad, error) in cases {
+        assert_eq!(scene.set_drift(bad), Err(error));
+        assert_eq!(scene.series(), &before, "the last good series stays");
+    }
+    assert!(
+        MathError::ZeroAxis.to_string().contains("(0, 0, 0)"),
+        "the message names the zero axis"
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_scene_starts_with_1e5_steps_and_switching_renormalizing_lowers_the_final_error() {
+    let mut scene = ProsCons::new();
+    let s = scene.last();
+    assert_eq!(s.step, 100_000);
+    assert!(!scene.renormalize());
+    scene.set_renormalize(true);
+    let on = scene.last();
+    assert!(on.quaternion.pick(true) < on.quaternion.pick(false) / 10.0);
+    assert!(on.matrix.pick(true) < on.matrix.pick(false) / 10.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Readability
+// ---------------------------------------------------------------------------------------------
+
+#[wasm_bindgen_test(unsupported = test)]
+fn ninety_degrees_about_x_reads_as_axis_x_angle_pi_over_2_and_a_pure_roll() {
+    // q = (cos 45deg, sin 45deg (1, 0, 0)) = (0.7071, 0.7071, 0, 0). In ZYX (yaw, pitch, roll),
+    // q = q_z(0) q_y(0) q_x(pi/2): a roll of pi/2.
+    let r = read_quaternion(quaternion(FRAC_1_SQRT_2, FRAC_1_SQRT_2, 0.0, 0.0)).expect("unit");
+    assert_vec3("axis", r.axis, DVec3::X, 1e-15);
+    assert_close("angle", r.angle, FRAC_PI_2, 1e-15);
+    assert_all_close(
+        "cos, sin of the half angle",
+        &r.half_cos_sin,
+        &[FRAC_1_SQRT_2, FRAC_1_SQRT_2],
+        1e-15,
+    );
+    assert_all_close("Euler ZYX", &r.euler, &[0.0, 0.0, FRAC_PI_2], 1e-14);
+    assert!(!r.gimbal_lock);
+    assert_close("norm", r.norm, 1.0, 1e-15);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn one_eighty_about_y_is_0_0_1_0() {
+    // q = (cos 90deg, sin 90deg (0, 1, 0)) = (0, 0, 1, 0). As ZYX with the pitch in
+    // [-90deg, 90deg]: Ry(pi) = diag(-1, 1, -1) = Rz(pi) Ry(0) Rx(pi), so yaw = roll = pi.
+    let mut scene = ProsCons::new();
+    scene.set_axis_angle(DVec3::Y, PI).expect("axis");
+    let r = scene.reading();
+    assert_quat("q", r.q, quaternion(0.0, 0.0, 1.0, 0.0), 1e-15);
+    assert_vec3("axis", r.axis, DVec3::Y, 1e-15);
+    assert_close("angle", r.angle, PI, 1e-15);
+    assert_close("|yaw|", r.euler[0].abs(), PI, 1e-12);
+    assert_close("pitch", r.euler[1], 0.0, 1e-12);
+    assert_close("|roll|", r.euler[2].abs(), PI, 1e-12);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn q_and_minus_q_are_the_same_rotation_with_different_numbers() {
+    let mut scene = ProsCons::new();
+    scene
+        .set_axis_angle(DVec3::new(1.0, 2.0, 2.0), 2.0)
+        .expect("axis");
+    let plus = *scene.reading();
+    scene.negate();
+    let minus = *scene.reading();
+    assert_quat("the numbers flip sign", minus.q, neg(plus.q), 0.0);
+    assert!(plus.q.w > 0.0 && minus.q.w < 0.0);
+    // The axis (1, 2, 2) / 3 and the angle 2 rad read the same either way.
+    assert_vec3(
+        "same axis",
+        minus.axis,
+        DVec3::new(1.0, 2.0, 2.0) / 3.0,
+        1e-15,
+    );
+    assert_close("same angle", minus.angle, 2.0, 1e-14);
+    assert_all_close("same Euler angles", &minus.euler, &plus.euler, 1e-14);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_gimbal_lock_pose_is_flagged() {
+    // ZYX with pitch 90deg: q = q_z(a) q_y(pi/2). By the Hamilton product of
+    // (cos(a/2), 0, 0, sin(a/2)) and (c, 0, c, 0), c = 1/sqrt 2:
+    // q = c (cos(a/2), -sin(a/2), cos(a/2), sin(a/2)).
+    let a: f64 = 0.7;
+    let mut scene = ProsCons::new();
+    scene.set_euler(a, FRAC_PI_2, 0.0).expect("finite");
+    let r = scene.reading();
+    let (s, co) = (a / 2.0).sin_cos();
+    let c = FRAC_1_SQRT_2;
+    assert_quat("q", r.q, quaternion(c * co, -c * s, c * co, c * s), 1e-15);
+    assert!(r.gimbal_lock, "pitch 90 degrees is gimbal lock");
+    assert_close("pitch", r.euler[1], FRAC_PI_2, 1e-7);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn a_typed_non_unit_quaternion_reads_as_q_over_its_norm() {
+    // (0, 0, 0, 3) / 3 = (cos 90deg, sin 90deg (0, 0, 1)): 180 degrees about z.
+    let r = read_quaternion(quaternion(0.0, 0.0, 0.0, 3.0)).expect("nonzero");
+    assert_close("norm", r.norm, 3.0, 0.0);
+    assert_vec3("axis", r.axis, DVec3::Z, 0.0);
+    assert_close("angle", r.angle, PI, 1e-15);
+    // (2, 0, 0, 0) / 2 is the identity: angle 0, axis reported as (1, 0, 0).
+    let r = read_quaternion(quaternion(2.0, 0.0, 0.0, 0.0)).expect("nonzero");
+    assert_close("angle", r.angle, 0.0, 0.0);
+    assert_vec3("axis", r.axis, DVec3::X, 0.0);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_zero_quaternion_is_refused_and_the_last_good_one_stays() {
+    let mut scene = ProsCons::new();
+    let before = *scene.reading();
+    assert!(matches!(
+        scene.set_quaternion(quaternion(0.0, 0.0, 0.0, 0.0)),
+        Err(MathError::ZeroQuaternion { .. })
+    ));
+    assert!(matches!(
+        scene.set_quaternion(quaternion(f64::NAN, 0.0, 0.0, 0.0)),
+        Err(MathError::NotFinite { .. })
+    ));
+    assert_eq!(
+        scene.set_axis_angle(DVec3::ZERO, 1.0),
+        Err(MathError::ZeroAxis)
+    );
+    assert_eq!(scene.reading(), &before);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn a_random_quaternion_is_unit_reproducible_and_uniform() {
+    assert_eq!(random_quaternion(7), random_quaternion(7), "same seed");
+    assert_ne!(random_quaternion(7), random_quaternion(8), "other seed");
+    // Uniform on the unit sphere of R^4: each squared component averages 1/4.
+    let n = 4000;
+    let mut mean = [0.0; 4];
+    for seed in 0..n {
+        let q = random_quaternion(seed);
+        assert_close("|q|", q.length(), 1.0, 1e-15);
+        for (m, c) in mean.iter_mut().zip([q.w, q.x, q.y, q.z]) {
+            *m += c * c / n as f64;
+        }
+    }
+    assert_all_close("mean squares", &mean, &[0.25; 4], 0.02);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The picture
+// ---------------------------------------------------------------------------------------------
+
+#[wasm_bindgen_test(unsupported = test)]
+fn power_of_ten_tick_labels() {
+    assert_eq!(power_of_ten(0), "1");
+    assert_eq!(power_of_ten(1), "10");
+    assert_eq!(power_of_ten(5), "10⁵");
+    assert_eq!(power_of_ten(-7), "10⁻⁷");
+    assert_eq!(power_of_ten(-12), "10⁻¹²");
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_picture_has_memory_bars_log_log_ticks_and_a_legend() {
+    let mut scene = ProsCons::new();
+    let drawn = scene.frame(640.0, 480.0, 1.0);
+    let t = texts(&drawn);
+    for want in [
+        "3 floats = 12 B",
+        "4 floats = 16 B",
+        "9 floats = 36 B",
+        "16 floats = 64 B",
+        "1",
+        "10",
+        "10⁵",
+        "quaternion f32  ||q| - 1|",
+        "quaternion f64 (reference)",
+        "steps n (log scale)",
+    ] {
+        assert!(
+            t.iter().any(|s| s == want),
+            "missing text {want:?} in {t:?}"
+        );
+    }
+    let dashed = |d: &[Drawn]| {
+        d.iter()
+            .filter(|x| x.paint.dashed && matches!(x.shape, Shape::Polyline { .. }))
+            .count()
+    };
+    assert_eq!(dashed(&drawn), 0, "no renormalized curves while off");
+    scene.set_renormalize(true);
+    let on = scene.frame(640.0, 480.0, 1.0);
+    assert!(
+        dashed(&on) >= 4,
+        "two dashed curves and their legend lines: {}",
+        dashed(&on)
+    );
+    assert!(texts(&on).iter().any(|s| s == "quaternion, q / |q|"));
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_picture_stays_inside_the_canvas_in_every_size_and_in_lecture_mode() {
+    let scene = ProsCons::new();
+    for (w, h, e) in [
+        (640.0, 480.0, 1.0),
+        (900.0, 675.0, 1.0),
+        (368.0, 276.0, 1.7),
+        (810.0, 607.0, 1.7),
+        (200.0, 150.0, 1.0),
+    ] {
+        let drawn = scene.frame(w, h, e);
+        assert!(drawn.len() > 50, "{w}x{h}: {} shapes", drawn.len());
+        for p in all_points(&drawn) {
+            assert!(
+                p[0] >= 0.0 && p[0] <= w && p[1] >= 0.0 && p[1] <= h,
+                "{w}x{h} at emphasis {e}: point {p:?} outside"
+            );
+        }
+        let depths: Vec<f64> = drawn.iter().map(|d| d.depth).collect();
+        assert!(
+            depths.windows(2).all(|d| d[0] >= d[1]),
+            "sorted far to near"
+        );
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+mod in_the_browser {
+    use super::*;
+    use quaternion_playground::bindings::ProsConsScene;
+    use quaternion_playground::renderer::BACKGROUND;
+    use wasm_bindgen::JsCast;
+    use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+    const W: f64 = 480.0;
+    const H: f64 = 360.0;
+
+    fn canvas() -> CanvasRenderingContext2d {
+        let document = web_sys::window()
+            .expect("window")
+            .document()
+            .expect("document");
+        let canvas: HtmlCanvasElement = document
+            .create_element("canvas")
+            .expect("canvas")
+            .dyn_into()
+            .expect("a canvas");
+        canvas.set_width(W as u32);
+        canvas.set_height(H as u32);
+        canvas
+            .get_context("2d")
+            .expect("2d")
+            .expect("2d context")
+            .dyn_into()
+            .expect("a 2d context")
+    }
+
+    fn pixels(ctx: &CanvasRenderingContext2d) -> Vec<u8> {
+        ctx.get_image_data(0.0, 0.0, W, H)
+            .expect("pixels")
+            .data()
+            .to_vec()
+    }
+
+    fn near(data: &[u8], color: [u8; 3], tol: i32) -> usize {
+        data.chunks(4)
+            .filter(|p| {
+                (0..3)
+                    .map(|i| (p[i] as i32 - color[i] as i32).pow(2))
+                    .sum::<i32>()
+                    <= tol * tol
+            })
+            .count()
+    }
+
+    #[wasm_bindgen_test]
+    fn the_scene_draws_yellow_quaternion_bars_and_curves_on_the_background() {
+        let ctx = canvas();
+        let scene = ProsConsScene::new(ctx.clone(), W, H, 1.0)
+            .map_err(|_| "new")
+            .expect("a scene");
+        scene.draw().map_err(|_| "draw").expect("drawing works");
+        let data = pixels(&ctx);
+        assert_eq!(&data[0..3], &BACKGROUND, "the corner shows the background");
+        let yellow = near(&data, QUATERNION_COLOR, 30);
+        let blue = near(&data, MATRIX_COLOR, 30);
+        assert!(yellow > 200, "quaternion yellow pixels: {yellow}");
+        assert!(blue > 200, "matrix blue pixels: {blue}");
+    }
+
+    #[wasm_bindgen_test]
+    fn switching_renormalizing_on_changes_the_pixels_and_lowers_the_readout() {
+        let ctx = canvas();
+        let mut scene = ProsConsScene::new(ctx.clone(), W, H, 1.0)
+            .map_err(|_| "new")
+            .expect("a scene");
+        scene.draw().map_err(|_| "draw").expect("draw");
+        let off = pixels(&ctx);
+        let before = scene.final_errors().get(1).as_f64().expect("a number");
+        scene.set_renormalize(true);
+        scene.draw().map_err(|_| "draw").expect("draw");
+        let on = pixels(&ctx);
+        let after = scene.final_errors().get(1).as_f64().expect("a number");
+        let differ = off
+            .chunks(4)
+            .zip(on.chunks(4))
+            .filter(|(a, b)| a != b)
+            .count();
+        assert!(differ > 500, "{differ} pixels changed");
+        assert!(after * 10.0 < before, "{after:e} vs {before:e}");
+    }
+
+    #[wasm_bindgen_test]
+    fn too_many_steps_are_refused_and_the_experiment_stays() {
+        let mut scene = ProsConsScene::new(canvas(), W, H, 1.0)
+            .map_err(|_| "new")
+            .expect("a scene");
+        let before = scene.final_errors().to_vec();
+        assert!(scene.set_drift(2e6, 0.01, 1.0, 2.0, 3.0, 1.0).is_err());
+        assert!(scene.set_drift(1e3, 0.01, 0.0, 0.0, 0.0, 1.0).is_err());
+        assert!(scene.set_drift(1e3, 0.01, 1.0, 2.0, 3.0, 0.5).is_err());
+        let after = scene.final_errors().to_vec();
+        assert_eq!(before.len(), after.len());
+        for (a, b) in before.iter().zip(&after) {
+            assert_eq!(a.as_f64(), b.as_f64());
+        }
+        scene
+            .set_drift(1e3, 0.01, 1.0, 2.0, 3.0, 1.0)
+            .map_err(|_| "set")
+            .expect("a good experiment");
+        assert_eq!(scene.final_errors().get(0).as_f64(), Some(1e3));
+    }
+}
