@@ -494,7 +494,7 @@ fn the_picture_has_memory_bars_log_log_ticks_and_a_legend() {
         "10⁵",
         "quaternion f32  ||q| - 1|",
         "quaternion f64 (reference)",
-        "steps n (log scale)",
+        "steps n",
     ] {
         assert!(
             t.iter().any(|s| s == want),
@@ -541,6 +541,34 @@ fn the_picture_stays_inside_the_canvas_in_every_size_and_in_lecture_mode() {
             "sorted far to near"
         );
     }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn lecture_mode_enlarges_the_picture_only_as_far_as_it_fits() {
+    // 1.7 on a wide canvas: all of it. On a 368 x 276 canvas 1.7 would leave a 216-unit-wide
+    // layout, so the picture keeps 1 (never less than the normal size).
+    assert_close("wide canvas", layout_emphasis(900.0, 675.0, 1.7), 1.7, 0.0);
+    assert_close("small canvas", layout_emphasis(368.0, 276.0, 1.7), 1.0, 0.0);
+    // 600 / 420 = 1.43 < 1.7: as much as fits.
+    assert_close(
+        "in between",
+        layout_emphasis(600.0, 600.0, 1.7),
+        600.0 / 420.0,
+        1e-15,
+    );
+    assert_close("normal mode", layout_emphasis(640.0, 480.0, 1.0), 1.0, 0.0);
+    assert_close(
+        "a smaller emphasis stays",
+        layout_emphasis(640.0, 480.0, 0.5),
+        0.5,
+        0.0,
+    );
+    assert_close(
+        "NaN counts as 1",
+        layout_emphasis(640.0, 480.0, f64::NAN),
+        1.0,
+        0.0,
+    );
 }
 
 #[cfg(target_arch = "wasm32")]

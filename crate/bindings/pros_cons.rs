@@ -8,9 +8,10 @@ use web_sys::CanvasRenderingContext2d;
 use super::surface::Surface;
 use super::{array, finite_all, js, vector};
 use crate::quaternion::{components, quaternion};
+use crate::renderer::{self, Viewport};
 use crate::scene::Camera;
 use crate::scenes::pros_cons::{
-    memory_table, random_quaternion, DriftSettings, ProsCons, MAX_STEPS,
+    layout_emphasis, memory_table, random_quaternion, DriftSettings, ProsCons, MAX_STEPS,
 };
 
 /// The pros-and-cons scene: memory bars, the drift plot (log-log) and a small cube of the
@@ -206,13 +207,14 @@ impl ProsConsScene {
             .map_err(js)
     }
 
-    /// The quaternion being read and its decoding, 15 numbers: `[w, x, y, z, |q|, axis x,
-    /// axis y, axis z, angle, cos(angle/2), sin(angle/2), yaw, pitch, roll, gimbal lock 1 or 0]`.
-    /// The axis and angle are those of `q / |q|` with the angle in [0, pi]; the
+    /// The quaternion being read and its decoding, 19 numbers: `[w, x, y, z, |q|, axis x,
+    /// axis y, axis z, angle, cos(angle/2), sin(angle/2), yaw, pitch, roll, gimbal lock 1 or 0,
+    /// and q / |q| as w, x, y, z]`. The axis and angle are those of `q / |q|` with the angle in [0, pi]; the
     /// Euler angles are ZYX intrinsic, radians.
     pub fn reading(&self) -> Array {
         let r = self.scene.reading();
         let [w, x, y, z] = components(r.q);
+        let [uw, ux, uy, uz] = components(r.unit);
         array(&[
             w,
             x,
@@ -229,6 +231,10 @@ impl ProsConsScene {
             r.euler[1],
             r.euler[2],
             if r.gimbal_lock { 1.0 } else { 0.0 },
+            uw,
+            ux,
+            uy,
+            uz,
         ])
     }
 
@@ -251,6 +257,13 @@ impl ProsConsScene {
     pub fn draw(&self) -> Result<(), JsError> {
         let v = self.surface.view;
         let drawn = self.scene.frame(v.width, v.height, v.emphasis);
-        self.surface.paint(&drawn)
+        // The picture chose how much of the emphasis fits (see `layout_emphasis`); the renderer
+        // scales text and lines by the same amount.
+        let view = Viewport {
+            emphasis: layout_emphasis(v.width, v.height, v.emphasis),
+            ..v
+        };
+        renderer::draw(&self.surface.ctx, &drawn, view)
+            .map_err(|e| JsError::new(&format!("drawing on the canvas failed: {e:?}")))
     }
 }

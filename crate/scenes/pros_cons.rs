@@ -312,6 +312,8 @@ pub struct Reading {
     pub q: DQuat,
     /// `|q|`.
     pub norm: f64,
+    /// `q / |q|`, the unit quaternion whose numbers the formula shows.
+    pub unit: DQuat,
     /// The unit rotation axis of `q / |q|` (`(1, 0, 0)` for the identity).
     pub axis: DVec3,
     /// The rotation angle, radians in [0, pi].
@@ -338,6 +340,7 @@ pub fn read_quaternion(q: DQuat) -> MathResult<Reading> {
     Ok(Reading {
         q,
         norm: norm(q),
+        unit: normalize(q)?,
         axis,
         angle,
         half_cos_sin: [c, s],
@@ -395,6 +398,7 @@ fn first_reading() -> Reading {
     Reading {
         q: quaternion(h, h, 0.0, 0.0),
         norm: 1.0,
+        unit: quaternion(h, h, 0.0, 0.0),
         axis: DVec3::X,
         angle: std::f64::consts::FRAC_PI_2,
         half_cos_sin: [h, h],
@@ -487,11 +491,7 @@ impl ProsCons {
     /// The picture of one frame on a `width` x `height` canvas (CSS pixels) drawn with
     /// `emphasis` (the renderer scales text and lines by it; the layout here scales with it).
     pub fn frame(&self, width: f64, height: f64, emphasis: f64) -> Vec<Drawn> {
-        let e = if emphasis.is_finite() && emphasis > 0.0 {
-            emphasis
-        } else {
-            1.0
-        };
+        let e = layout_emphasis(width, height, emphasis);
         let mut pen = Pen {
             e,
             drawn: Vec::with_capacity(1200),
@@ -539,12 +539,15 @@ impl ProsCons {
         let n = series.settings.steps.max(1);
         let title = if self.renormalize {
             format!(
-                "Drift of N = {} rotations, renormalized every k = {}",
+                "Error after n of N = {} rotations, renormalized every k = {}",
                 count_text(n),
                 count_text(series.settings.interval)
             )
         } else {
-            format!("Drift of N = {} small rotations", count_text(n))
+            format!(
+                "Error after n of N = {} small rotations (log-log)",
+                count_text(n)
+            )
         };
         pen.text(
             LAYER_TEXT,
@@ -554,12 +557,42 @@ impl ProsCons {
             TEXT,
             Align::Left,
         );
+
+        // The legend, in columns above the axes.
+        let shown = self.curves();
+        let column = 172.0;
+        let columns = (((r.w - 16.0) / column).floor() as usize).clamp(1, 3);
+        let mut rows = shown.len().div_ceil(columns);
+        if r.h - 64.0 - 14.0 * (rows as f64) < 60.0 {
+            rows = 0; // a tiny canvas: the curves, without the legend
+        }
+        for (i, curve) in shown.iter().enumerate().take(rows * columns) {
+            let x = r.x + 10.0 + column * (i % columns) as f64;
+            let y = r.y + 30.0 + 14.0 * (i / columns) as f64;
+            pen.push(
+                LAYER_LEGEND,
+                Shape::Polyline {
+                    points: vec![[x, y], [x + 22.0, y]],
+                },
+                curve.paint(),
+            );
+            pen.marker(LAYER_LEGEND - 1.0, curve, [x + 11.0, y]);
+            pen.text(
+                LAYER_LEGEND - 2.0,
+                [x + 28.0, y],
+                curve.label,
+                10.0,
+                lighten(curve.color, 0.3),
+                Align::Left,
+            );
+        }
+
         // The axes' box.
-        let left = r.x + 44.0;
-        let right = r.x + r.w - 14.0;
-        let top = r.y + 30.0;
-        let bottom = r.y + r.h - 34.0;
-        if right - left < 40.0 || bottom - top < 40.0 {
+        let left = r.x + 46.0;
+        let right = r.x + r.w - 16.0;
+        let top = r.y + 30.0 + 14.0 * rows as f64 + 4.0;
+        let bottom = r.y + r.h - 30.0;
+        if right - left < 40.0 || bottom - top < 30.0 {
             return;
         }
         let (lo, hi) = decade_range(series);
@@ -567,12 +600,13 @@ impl ProsCons {
         let to_x = |step: f64| left + (right - left) * step.log10() / x_hi;
         let to_y = |v: f64| bottom - (bottom - top) * (v.log10() - lo) / (hi - lo);
 
-        // Grid and tick labels: powers of ten.
-        let label_every = ((hi - lo) / 6.0).ceil().max(1.0) as i32;
+        // Grid and tick labels: powers of ten, every decade or every few.
+        let most_labels = ((bottom - top) / 22.0).floor().max(2.0);
+        let label_every = ((hi - lo) / most_labels).ceil().max(1.0) as i32;
         for d in (lo as i32)..=(hi as i32) {
             let y = to_y(10f64.powi(d));
             pen.line(LAYER_GRID, [left, y], [right, y], GRID, 1.0);
-            if (d - lo as i32) % label_every == 0 {
+            if (hi as i32 - d) % label_every == 0 {
                 pen.text(
                     LAYER_TEXT,
                     [left - 5.0, y],
@@ -604,26 +638,17 @@ impl ProsCons {
         );
         pen.text(
             LAYER_TEXT,
-            [0.5 * (left + right), bottom + 25.0],
-            "steps n (log scale)",
+            [0.5 * (left + right), bottom + 22.0],
+            "steps n",
             10.5,
             MUTED,
             Align::Center,
         );
-        pen.text(
-            LAYER_TEXT,
-            [left - 5.0, top - 11.0],
-            "error",
-            10.5,
-            MUTED,
-            Align::Right,
-        );
 
         // The curves.
-        let samples = &series.samples;
-        let shown = self.curves();
         for (index, curve) in shown.iter().enumerate() {
-            let points: Vec<Option<[f64; 2]>> = samples
+            let points: Vec<Option<[f64; 2]>> = series
+                .samples
                 .iter()
                 .map(|s| {
                     let v = (curve.value)(s);
@@ -631,42 +656,6 @@ impl ProsCons {
                 })
                 .collect();
             pen.curve(curve, &points, index);
-        }
-
-        // The legend, top left inside the axes (the errors grow to the right).
-        let rows = shown.len() as f64;
-        let legend = Rect {
-            x: left + 6.0,
-            y: top + 6.0,
-            w: 176.0_f64.min(right - left - 12.0),
-            h: 8.0 + 15.0 * rows,
-        };
-        pen.push(
-            LAYER_LEGEND,
-            Shape::Polygon {
-                points: legend.corners(),
-            },
-            Paint::fill(BACKGROUND, 0.88).with_stroke(FRAME, 1.0, 1.0),
-        );
-        for (i, curve) in shown.iter().enumerate() {
-            let y = legend.y + 11.0 + 15.0 * i as f64;
-            let x = legend.x + 6.0;
-            pen.push(
-                LAYER_LEGEND - 1.0,
-                Shape::Polyline {
-                    points: vec![[x, y], [x + 24.0, y]],
-                },
-                curve.paint(),
-            );
-            pen.marker(LAYER_LEGEND - 2.0, curve, [x + 12.0, y]);
-            pen.text(
-                LAYER_LEGEND - 3.0,
-                [x + 30.0, y],
-                curve.label,
-                10.0,
-                lighten(curve.color, 0.3),
-                Align::Left,
-            );
         }
     }
 
@@ -730,6 +719,21 @@ impl ProsCons {
 // Drawing helpers
 // ---------------------------------------------------------------------------------------------
 
+/// The emphasis the picture is drawn with: the page's `emphasis`, but never so large that the
+/// layout gets smaller than 420 by 340 units (a small canvas in lecture-hall mode keeps the
+/// plot readable instead of overflowing), and never below 1. The renderer must scale text and
+/// lines by the same value. Non-finite or non-positive input counts as 1.
+pub fn layout_emphasis(width: f64, height: f64, emphasis: f64) -> f64 {
+    let e = if emphasis.is_finite() && emphasis > 0.0 {
+        emphasis
+    } else {
+        1.0
+    };
+    let room = (width / 420.0).min(height / 340.0);
+    let room = if room.is_finite() { room.max(1.0) } else { 1.0 };
+    e.min(room).max(e.min(1.0))
+}
+
 /// The colour of the quaternion curves and bar (the rotation-axis yellow).
 pub const QUATERNION_COLOR: Rgb = [245, 190, 40];
 /// The colour of the matrix curves and bars.
@@ -782,7 +786,7 @@ struct Layout {
 impl Layout {
     fn new(w: f64, h: f64) -> Layout {
         let m = 8.0;
-        if w < 280.0 || h < 230.0 {
+        if w < 300.0 || h < 300.0 {
             return Layout {
                 memory: None,
                 inset: None,

@@ -2,5 +2,6 @@
 // `{ id, title, mount(root, { core, settings }) }`; `mount` returns `{ unmount(), frame() }`
 // (`frame` runs one update and draw, for measuring the frame time).
 import axisAngle from './axis-angle.js';
+import prosCons from './pros-cons.js';
 
-export const SCENES = [axisAngle];
+export const SCENES = [axisAngle, prosCons];
