@@ -544,6 +544,31 @@ fn the_picture_stays_inside_the_canvas_in_every_size_and_in_lecture_mode() {
 }
 
 #[wasm_bindgen_test(unsupported = test)]
+fn the_cube_of_the_quaternion_stays_inside_its_inset_in_every_orientation() {
+    // On 640 x 480 the top band is 130 units tall from y = 8 (0.36 * 480 = 173, capped at 130),
+    // and the inset takes the right 190 units (0.3 * 640 = 192, capped at 190), from x = 442.
+    // The cube's shapes sit on layers 200 to 300 (above the panels at 300, below the plot).
+    let mut rng = Rng::new(7);
+    let mut scene = ProsCons::new();
+    for _ in 0..50 {
+        scene.set_quaternion(rng.unit_quaternion()).expect("unit");
+        let drawn = scene.frame(640.0, 480.0, 1.0);
+        let cube: Vec<Drawn> = drawn
+            .into_iter()
+            .filter(|d| d.depth > 200.0 && d.depth < 300.0)
+            .collect();
+        assert!(cube.len() >= 40, "faces, axes and labels: {}", cube.len());
+        for p in all_points(&cube) {
+            assert!(
+                p[0] >= 442.0 && p[0] <= 632.0 && p[1] >= 8.0 + 12.0 && p[1] <= 138.0,
+                "cube point {p:?} outside the inset for q = {:?}",
+                scene.reading().q
+            );
+        }
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
 fn lecture_mode_enlarges_the_picture_only_as_far_as_it_fits() {
     // 1.7 on a wide canvas: all of it. On a 368 x 276 canvas 1.7 would leave a 216-unit-wide
     // layout, so the picture keeps 1 (never less than the normal size).

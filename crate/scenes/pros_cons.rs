@@ -521,15 +521,21 @@ impl ProsCons {
             Align::Left,
         );
         let q = normalize(self.reading.q).unwrap_or(IDENTITY);
-        let Ok(cube) = spinner_frame(q, self.reading.axis, &self.camera, r.w, r.h - 6.0) else {
+        // Farther away than in the big cube scenes, so the axis labels stay inside the inset.
+        let camera = Camera {
+            distance: INSET_CAMERA_DISTANCE,
+            ..self.camera
+        };
+        let (w, h) = (r.w, r.h - 18.0);
+        let Ok(cube) = spinner_frame(q, self.reading.axis, &camera, w, h) else {
             return;
         };
         for mut d in cube {
             d.depth += LAYER_CUBE;
             if let Shape::Text { size, .. } = &mut d.shape {
-                *size = 15.0;
+                *size = 14.0;
             }
-            pen.place(d, r.x, r.y + 6.0);
+            pen.place(d, r.x, r.y + 18.0);
         }
     }
 
@@ -747,6 +753,9 @@ const MUTED: Rgb = [167, 176, 196];
 const GRID: Rgb = [40, 48, 68];
 const FRAME: Rgb = [78, 90, 118];
 const PANEL: Rgb = [26, 31, 46];
+
+/// The inset cube's camera distance: the labels at 1.95 units stay inside a square inset.
+const INSET_CAMERA_DISTANCE: f64 = 8.0;
 
 const LAYER_PANEL: f64 = 300.0;
 const LAYER_CUBE: f64 = 200.0;

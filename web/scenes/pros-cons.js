@@ -261,7 +261,7 @@ export default {
       setText(out.norm, fmt(norm));
       setText(out.axis, formatVector([ax, ay, az]));
       setText(out.angle, formatAngle(angle));
-      setText(out.euler, `yaw ${formatAngle(yaw)}, pitch ${formatAngle(pitch)}, roll ${formatAngle(roll)}${lock ? ' * gimbal lock: only yaw − roll is fixed' : ''}`);
+      setText(out.euler, `yaw ${formatAngle(yaw)}, pitch ${formatAngle(pitch)}, roll ${formatAngle(roll)}${lock ? ` * gimbal lock: only yaw ${pitch > 0 ? '−' : '+'} roll is fixed` : ''}`);
       const notes = [`|w| = cos(θ/2) = ${fmt(cosHalf)} hides θ = ${formatAngle(angle)}; (x, y, z) is the axis times sin(θ/2) = ${fmt(sinHalf)}, not the axis.`];
       const unitNorm = Math.abs(norm - 1) <= 1e-9;
       if (!unitNorm) notes.push(`|q| = ${fmt(norm)} ≠ 1: read as q / |q|.`);
