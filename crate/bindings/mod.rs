@@ -19,6 +19,7 @@ pub mod axis_angle;
 pub mod gimbal;
 pub mod complex_plane;
 pub mod conventions;
+pub mod pros_cons;
 pub mod spin;
 pub mod surface;
 
@@ -30,4 +31,5 @@ pub use axis_angle::AxisAngleScene;
 pub use gimbal::GimbalScene;
 pub use complex_plane::ComplexPlaneScene;
 pub use conventions::ConventionsScene;
+pub use pros_cons::ProsConsScene;
 pub use spin::SpinScene;

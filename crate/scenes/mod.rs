@@ -8,3 +8,4 @@ pub mod gimbal;
 pub mod complex_plane;
 
 pub mod conventions;
+pub mod pros_cons;

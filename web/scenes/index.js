@@ -6,4 +6,6 @@ import algebra from './algebra.js';
 import axisAngle from './axis-angle.js';
 import conventions from './conventions.js';
 import gimbal from './gimbal.js';
+import prosCons from './pros-cons.js';
 
+export const SCENES = [complex, algebra, axisAngle, conventions, gimbal, prosCons];
