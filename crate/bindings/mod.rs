@@ -16,9 +16,9 @@
 pub mod algebra;
 mod api;
 pub mod axis_angle;
-pub mod gimbal;
 pub mod complex_plane;
 pub mod conventions;
+pub mod gimbal;
 pub mod pros_cons;
 pub mod spin;
 pub mod surface;
@@ -28,8 +28,8 @@ pub use api::*;
 #[allow(unused_imports)]
 pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, vector};
 pub use axis_angle::AxisAngleScene;
-pub use gimbal::GimbalScene;
 pub use complex_plane::ComplexPlaneScene;
 pub use conventions::ConventionsScene;
+pub use gimbal::GimbalScene;
 pub use pros_cons::ProsConsScene;
 pub use spin::SpinScene;

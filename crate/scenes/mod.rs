@@ -4,8 +4,8 @@
 //! classes in [`crate::bindings`] wrap these for JavaScript.
 pub mod algebra;
 pub mod axis_angle;
-pub mod gimbal;
 pub mod complex_plane;
+pub mod gimbal;
 
 pub mod conventions;
 pub mod pros_cons;
