@@ -14,10 +14,12 @@
 //! exactly as the lecture prints them (column vectors, `v' = M v`); right-handed.
 
 mod api;
+pub mod slerp;
 pub mod spin;
 pub mod surface;
 
 pub use api::*;
 #[allow(unused_imports)]
 pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, vector};
+pub use slerp::SlerpScene;
 pub use spin::SpinScene;

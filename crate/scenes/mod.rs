@@ -2,3 +2,4 @@
 //! inputs, computes its readouts with the core's formulas and lists the shapes to draw
 //! ([`crate::picture`]). No web types here, so every scene is tested natively too; the scene
 //! classes in [`crate::bindings`] wrap these for JavaScript.
+pub mod slerp;
