@@ -466,12 +466,12 @@ impl Interpolation {
     /// spacing scaled by `emphasis`: the sphere and paths in the top part, the speed plot below.
     pub fn frame(&self, width: f64, height: f64, emphasis: f64) -> Vec<Drawn> {
         let e = emphasis;
-        let split = (height * 0.64).round();
+        let split = sphere_height(height);
         let mut drawn = Vec::with_capacity(1200);
         self.draw_sphere(&mut drawn, width, split);
         self.draw_paths(&mut drawn, width, split);
         self.draw_object(&mut drawn, width, split);
-        self.draw_legend(&mut drawn, width, e);
+        self.draw_legend(&mut drawn, width, split, e);
         self.draw_plot(&mut drawn, width, split, height, e);
         sort_far_to_near(&mut drawn);
         drawn
@@ -582,12 +582,13 @@ impl Interpolation {
             }
         }
         // Where the paths start and end.
-        for (q, text) in [(self.q0(), "q0"), (self.q1(), "q1")] {
+        // q0 a little above its point and q1 below, so both show when they coincide.
+        for (q, text, lift) in [(self.q0(), "q0", -9.0), (self.q1(), "q1", 9.0)] {
             if let Ok(p) = rotate_vector(q, self.traced_vector()) {
                 let s = project(p * 1.16);
                 let mut d = Drawn::text(
                     s.depth - 0.05,
-                    [s.x, s.y],
+                    [s.x, s.y + lift],
                     text,
                     15.0,
                     [240, 240, 250],
@@ -692,10 +693,10 @@ impl Interpolation {
         }
     }
 
-    fn draw_legend(&self, drawn: &mut Vec<Drawn>, width: f64, e: f64) {
+    fn draw_legend(&self, drawn: &mut Vec<Drawn>, width: f64, height: f64, e: f64) {
         let x = 14.0 * e.min(1.3);
         for (i, method) in Method::ALL.into_iter().enumerate() {
-            let y = 16.0 + 19.0 * e * i as f64;
+            let y = height - 14.0 - 19.0 * e * (3 - i) as f64;
             let color = method.color();
             let mut line = Drawn::line(-1.0, [x, y], [x + 26.0 * e, y], color, 2.0);
             line.paint.dashed = matches!(method, Method::Lerp | Method::SlerpPower);
@@ -756,7 +757,7 @@ impl Interpolation {
             [60, 70, 95],
             1.0,
         ));
-        let left = 20.0 + 44.0 * e;
+        let left = 24.0 + 56.0 * e;
         let right = width - 14.0;
         let y0 = height - 12.0 - 18.0 * e;
         let y1 = top + 16.0 + 34.0 * e;
@@ -909,6 +910,12 @@ impl Interpolation {
             x -= advance + 34.0 * e;
         }
     }
+}
+
+/// The height of the sphere's part of a `height` tall viewport (the plot fills the rest); the
+/// sphere is projected as on a `width` x `sphere_height(height)` viewport.
+pub fn sphere_height(height: f64) -> f64 {
+    (height * 0.64).round()
 }
 
 /// A unit vector to the right on screen, in world coordinates (to offset labels).
