@@ -275,7 +275,7 @@ export default {
       const deg = s.angleUnit === 'deg';
       const texAngle = (a) => {
         const v = deg ? a / DEG : a;
-        const suffix = deg ? '^\\circ' : '\\ \\text{rad}';
+        const suffix = deg ? '{}^\\circ' : '\\ \\text{rad}';
         if (v !== 0 && Math.abs(v) < 1e-3) {
           const [m, x] = v.toExponential(3).split('e');
           return `${m} \\times 10^{${Number(x)}}${suffix}`;
