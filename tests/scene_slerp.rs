@@ -256,6 +256,24 @@ fn from_q_to_minus_q_lerp_passes_through_zero_shortest_stands_still_long_way_tur
 }
 
 #[wasm_bindgen_test(unsupported = test)]
+fn orientations_180_degrees_apart_are_a_quarter_circle_apart_on_the_4d_sphere() {
+    // 180 degrees about z: q1 = (cos 90, 0, 0, sin 90) = (6e-17, 0, 0, 1), so q0 . q1 is 0 up to
+    // rounding and Omega = 90 degrees; both ways round are 180 degrees. The angle pi is kept as
+    // it is (not reduced to -pi), so the dot is not negative and lerp, nlerp and slerp agree.
+    let s = scene(DVec3::Z, PI, 0);
+    assert_quat("q1 = k", s.q1(), quaternion(0.0, 0.0, 0.0, 1.0), 1e-16);
+    assert!(s.dot() >= 0.0 && s.dot() < 1e-16, "dot {:e}", s.dot());
+    assert!(!s.flipped());
+    assert_close("Omega = 90 degrees", s.omega(), FRAC_PI_2, 1e-15);
+    for i in 0..=10 {
+        let t = i as f64 / 10.0;
+        let a = s.traced_point(Method::Lerp, t).expect("lerp");
+        let b = s.traced_point(Method::Slerp, t).expect("slerp");
+        assert!(a.y >= -1e-15 && b.y >= -1e-15, "both turn x towards +y");
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
 fn orientations_1e_minus_8_rad_apart_interpolate_exactly_without_nan() {
     // 90 degrees and 90 degrees + 1e-8 rad about x: Omega is half the rotation between them,
     // 5e-9 (to the rounding of pi/2 + 1e-8, about 2e-16); halfway is pi/2 + 5e-9 rad about x.

@@ -121,13 +121,14 @@ impl AxisAngle {
 
     /// The unit quaternion `(cos(theta/2), v sin(theta/2))`.
     ///
-    /// Whole turns are taken out first, `theta = r + 2 pi k` with `|r| <= pi`, and each turn
-    /// negates `q` (half the angle grows by pi): `q(theta) = (-1)^k q(r)`. The value is the same,
-    /// but exact, so `theta` and `theta + 360 degrees` give exactly `q` and `-q`, and lerp from
-    /// `q` to `-q` passes exactly through 0.
+    /// Whole turns are taken out first, `theta = r + 2 pi k` with `r` in (-pi, pi], and each
+    /// turn negates `q` (half the angle grows by pi): `q(theta) = (-1)^k q(r)`. The value is the
+    /// same, but exact, so `theta` and `theta + 360 degrees` give exactly `q` and `-q`, and lerp
+    /// from `q` to `-q` passes exactly through 0.
     pub fn quaternion(&self) -> DQuat {
-        let turns = (self.angle / std::f64::consts::TAU).round();
-        let rest = self.angle - turns * std::f64::consts::TAU;
+        use std::f64::consts::{PI, TAU};
+        let turns = ((self.angle - PI) / TAU).ceil();
+        let rest = self.angle - turns * TAU;
         let q = rotation_axis(self.axis, rest).unwrap_or(IDENTITY);
         if turns.rem_euclid(2.0) == 1.0 {
             crate::quaternion::neg(q)

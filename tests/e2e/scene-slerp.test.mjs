@@ -212,6 +212,7 @@ describe('scene 5: interpolation', () => {
       assert.match(await page.locator('label[for]', { hasText: 'angle' }).first().textContent(), /\(deg\)/);
       await preset(page, '90° about x');
       assert.match(await readout(page, 'Ω'), /^45\.00°/);
+      await page.evaluate(() => window.scrollTo(0, 0));
       await screenshot(page, 'slerp');
       await assertNoProblems(page, problems, 'degrees');
     } finally {

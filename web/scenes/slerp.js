@@ -253,7 +253,8 @@ export default {
       const difference = scene.slerpDifference();
 
       setText(out.t, fmt(t, 4));
-      setText(out.dot, dot < 0 ? `${fmt(dot)} (negative *: −q1 is nearer)` : dot > 0 ? `${fmt(dot)} (positive: q1 is nearer)` : `${fmt(dot)} (zero: q1 and −q1 equally far)`);
+      const dotText = dot !== 0 && Math.abs(dot) < 1e-4 ? dot.toExponential(1) : fmt(dot);
+      setText(out.dot, dot < 0 ? `${dotText} (negative *: −q1 is nearer)` : dot > 0 ? `${dotText} (positive: q1 is nearer)` : `${dotText} (zero: q1 and −q1 equally far)`);
       const why = shortestPath ? 'because q0 · q1 < 0' : 'because q0 · q1 > 0';
       setText(out.path, `${shortestPath ? 'shortest' : 'long way'}: p1 = ${flipped ? `−q1 (flipped ${why})` : 'q1'}`);
       setText(out.omega, `${formatSmallAngle(omega, s.angleUnit)}; rotation swept 2Ω = ${formatSmallAngle(2 * omega, s.angleUnit)}`);
