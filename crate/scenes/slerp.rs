@@ -480,26 +480,21 @@ impl Interpolation {
 
     fn draw_sphere(&self, drawn: &mut Vec<Drawn>, width: f64, height: f64) {
         let camera = &self.camera;
-        let limit = 1.0 / camera.distance;
+        let d = camera.distance;
+        // Whole runs per side: the back half goes under the translucent disk (depth > d), the
+        // front half just over it, so it stays under the paths and the cube.
         let mut circle = |points: &[DVec3], color: Rgb, front_alpha: f64| {
-            for pair in points.windows(2) {
-                let (a, b) = (pair[0], pair[1]);
-                let (pa, pb) = (
-                    camera.project(a, width, height),
-                    camera.project(b, width, height),
-                );
-                let front = camera.to_view(0.5 * (a + b)).z > limit;
-                let mut d = Drawn::line(
-                    0.5 * (pa.depth + pb.depth),
-                    [pa.x, pa.y],
-                    [pb.x, pb.y],
-                    color,
-                    1.0,
-                );
-                if let Some(stroke) = d.paint.stroke.as_mut() {
-                    stroke.1 = if front { front_alpha } else { 0.3 };
+            let points: Vec<Option<DVec3>> = points.iter().copied().map(Some).collect();
+            for run in surface_runs(&points, camera, width, height) {
+                let mut line = Drawn {
+                    depth: if run.front { d - 1e-6 } else { d + 0.5 },
+                    shape: Shape::Polyline { points: run.points },
+                    paint: Paint::stroke(color, 1.0),
+                };
+                if let Some(stroke) = line.paint.stroke.as_mut() {
+                    stroke.1 = if run.front { front_alpha } else { 0.3 };
                 }
-                drawn.push(d);
+                drawn.push(line);
             }
         };
         let ring = |f: &dyn Fn(f64) -> DVec3| -> Vec<DVec3> {
@@ -521,7 +516,6 @@ impl Interpolation {
         // The silhouette: the circle of tangent points, radius sqrt(1 - 1/d^2) around e/d^2.
         // A translucent disk at the depth of the centre dims everything behind the sphere.
         let to_world = conjugate(camera.view());
-        let d = camera.distance;
         let r = (1.0 - 1.0 / (d * d)).sqrt();
         let outline: Vec<[f64; 2]> = (0..96)
             .map(|i| {
@@ -554,20 +548,22 @@ impl Interpolation {
             let points: Vec<Option<DVec3>> = (0..=SAMPLES)
                 .map(|i| self.traced_point(method, i as f64 / SAMPLES as f64))
                 .collect();
-            for pair in points.windows(2) {
-                let (Some(a), Some(b)) = (pair[0], pair[1]) else {
-                    continue;
+            // Front runs sort by their farthest point, so the marks on them come after; back
+            // runs go under the disk, over the back of the grid.
+            for run in surface_runs(&points, camera, width, height) {
+                let depth = if run.front {
+                    run.farthest
+                } else {
+                    camera.distance + 0.1
                 };
-                let (pa, pb) = (project(a), project(b));
-                let mut d = Drawn::line(
-                    0.5 * (pa.depth + pb.depth) - bias,
-                    [pa.x, pa.y],
-                    [pb.x, pb.y],
-                    color,
-                    line_width,
-                );
-                d.paint.dashed = dashed;
-                drawn.push(d);
+                drawn.push(Drawn {
+                    depth: depth - bias,
+                    shape: Shape::Polyline { points: run.points },
+                    paint: Paint {
+                        dashed,
+                        ..Paint::stroke(color, line_width)
+                    },
+                });
             }
             // Marks at equal steps of t: evenly spaced only for slerp.
             for k in 0..=MARKS {
@@ -911,6 +907,47 @@ impl Interpolation {
             x -= advance + 34.0 * e;
         }
     }
+}
+
+/// A stretch of a curve on the unit sphere that stays on one side of the silhouette.
+struct Run {
+    front: bool,
+    farthest: f64,
+    points: Vec<[f64; 2]>,
+}
+
+/// Cuts the curve through `points` (on the unit sphere; `None` breaks it) into runs on the
+/// half facing the camera and on the back half, projected to the screen. A segment's side is its
+/// midpoint's: in view coordinates a point of the unit sphere faces the camera at distance `d`
+/// when its z exceeds `1/d`.
+fn surface_runs(points: &[Option<DVec3>], camera: &Camera, width: f64, height: f64) -> Vec<Run> {
+    let limit = 1.0 / camera.distance;
+    let mut runs: Vec<Run> = Vec::new();
+    let mut open = false;
+    for pair in points.windows(2) {
+        let (Some(a), Some(b)) = (pair[0], pair[1]) else {
+            open = false;
+            continue;
+        };
+        let front = camera.to_view(0.5 * (a + b)).z > limit;
+        let (pa, pb) = (
+            camera.project(a, width, height),
+            camera.project(b, width, height),
+        );
+        match runs.last_mut() {
+            Some(run) if open && run.front == front => {
+                run.points.push([pb.x, pb.y]);
+                run.farthest = run.farthest.max(pb.depth);
+            }
+            _ => runs.push(Run {
+                front,
+                farthest: pa.depth.max(pb.depth),
+                points: vec![[pa.x, pa.y], [pb.x, pb.y]],
+            }),
+        }
+        open = true;
+    }
+    runs
 }
 
 /// The height of the sphere's part of a `height` tall viewport (the plot fills the rest); the
