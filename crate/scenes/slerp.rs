@@ -787,8 +787,8 @@ impl Interpolation {
             Drawn::text(-2.5, at, s, 12.0, [190, 198, 215], align)
         };
         drawn.push(text(
-            [left, top + 12.0 * e],
-            "angular speed over t (rotation angle per unit t, finite differences)".into(),
+            [12.0, top + 12.0 * e],
+            "angular speed: rotation angle per unit t (finite differences)".into(),
             Align::Left,
         ));
         for (t, s) in [(0.0, "0"), (0.5, "0.5"), (1.0, "1")] {
