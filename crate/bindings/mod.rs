@@ -20,6 +20,7 @@ pub mod complex_plane;
 pub mod conventions;
 pub mod gimbal;
 pub mod pros_cons;
+pub mod slerp;
 pub mod spin;
 pub mod surface;
 
@@ -32,4 +33,5 @@ pub use complex_plane::ComplexPlaneScene;
 pub use conventions::ConventionsScene;
 pub use gimbal::GimbalScene;
 pub use pros_cons::ProsConsScene;
+pub use slerp::SlerpScene;
 pub use spin::SpinScene;

@@ -9,3 +9,4 @@ pub mod gimbal;
 
 pub mod conventions;
 pub mod pros_cons;
+pub mod slerp;

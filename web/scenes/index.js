@@ -5,7 +5,8 @@ import complex from './complex.js';
 import algebra from './algebra.js';
 import axisAngle from './axis-angle.js';
 import conventions from './conventions.js';
+import slerp from './slerp.js';
 import gimbal from './gimbal.js';
 import prosCons from './pros-cons.js';
 
-export const SCENES = [complex, algebra, axisAngle, conventions, gimbal, prosCons];
+export const SCENES = [complex, algebra, axisAngle, conventions, slerp, gimbal, prosCons];
