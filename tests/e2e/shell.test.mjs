@@ -53,7 +53,7 @@ const percentile = (values, p) => {
 
 describe('every scene', () => {
   test('the scene list is in the lecture order and has its own address per scene', () => {
-    assert.ok(scenes.length >= 1, `scenes: ${scenes}`);
+    assert.deepEqual(scenes, ['complex', 'algebra', 'axis-angle', 'conventions', 'slerp', 'gimbal', 'pros-cons'], 'the seven scenes of the lecture, in its order');
     assert.equal(new Set(scenes).size, scenes.length, `scene ids must be unique: ${scenes}`);
   });
 
@@ -92,20 +92,24 @@ describe('the shell', () => {
   test('PageDown, PageUp and the arrow keys step through the scenes like slides', async () => {
     const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#${scenes[0]}`);
     try {
-      const current = () => page.evaluate(() => window.__qp.scene);
+      // The scene after a key press: waits until the mounted scene is `expected` (or 2 s).
+      const current = async (expected) => {
+        await page.waitForFunction((id) => window.__qp.scene === id, expected, { timeout: 2000 }).catch(() => {});
+        return page.evaluate(() => window.__qp.scene);
+      };
       await page.locator('.scene-title').focus();
       await page.keyboard.press('PageDown');
-      assert.equal(await current(), scenes[Math.min(1, scenes.length - 1)], 'PageDown goes to the next scene');
+      assert.equal(await current(scenes[1]), scenes[1], 'PageDown goes to the next scene');
       await page.keyboard.press('PageUp');
-      assert.equal(await current(), scenes[0], 'PageUp goes back');
+      assert.equal(await current(scenes[0]), scenes[0], 'PageUp goes back');
       await page.keyboard.press('PageUp');
-      assert.equal(await current(), scenes[0], 'PageUp on the first scene stays there');
+      assert.equal(await current(scenes[0]), scenes[0], 'PageUp on the first scene stays there');
       await page.locator('.scene-title').focus();
       await page.keyboard.press('ArrowRight');
-      assert.equal(await current(), scenes[Math.min(1, scenes.length - 1)], 'ArrowRight outside a control goes to the next scene');
+      assert.equal(await current(scenes[1]), scenes[1], 'ArrowRight outside a control goes to the next scene');
       await page.locator('.scene-title').focus();
       await page.keyboard.press('ArrowLeft');
-      assert.equal(await current(), scenes[0], 'ArrowLeft goes back');
+      assert.equal(await current(scenes[0]), scenes[0], 'ArrowLeft goes back');
       await assertNoProblems(page, problems, 'keyboard navigation');
     } finally {
       await context.close();
