@@ -48,7 +48,7 @@ printf '%-10s %8s %8s  %s\n' target passed failed "what"
 printf '%-10s %8s %8s  %s\n' native "${passed[native]}" "${failed[native]}" "cargo test: the algebra suite (tests/*.rs), natively"
 printf '%-10s %8s %8s  %s\n' chromium "${passed[chromium]}" "${failed[chromium]}" "wasm-pack test --headless --chrome: the same suite in Chromium, plus canvas pixel tests"
 printf '%-10s %8s %8s  %s\n' js "${passed[js]}" "${failed[js]}" "node --test tests/js: the JS API and the shared worked examples"
-printf '%-10s %8s %8s  %s\n' page "${passed[page]}" "${failed[page]}" "node --test tests/e2e: the page in headless Chromium"
+printf '%-10s %8s %8s  %s\n' page "${passed[page]}" "${failed[page]}" "node --test tests/e2e: every scene of the playground in headless Chromium"
 total_passed=$(( passed[native] + passed[chromium] + passed[js] + passed[page] ))
 total_failed=$(( failed[native] + failed[chromium] + failed[js] + failed[page] ))
 if [ ${#failed_stages[@]} -gt 0 ]; then
