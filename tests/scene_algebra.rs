@@ -611,30 +611,10 @@ fn chart_scale_covers_the_values_with_nice_steps() {
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
+    use crate::common::browser::canvas;
     use quaternion_playground::bindings::AlgebraScene;
     use quaternion_playground::renderer::BACKGROUND;
-    use wasm_bindgen::JsCast;
-    use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
-
-    fn canvas(width: u32, height: u32) -> CanvasRenderingContext2d {
-        let document = web_sys::window()
-            .expect("window")
-            .document()
-            .expect("document");
-        let canvas: HtmlCanvasElement = document
-            .create_element("canvas")
-            .expect("canvas")
-            .dyn_into()
-            .expect("a canvas");
-        canvas.set_width(width);
-        canvas.set_height(height);
-        canvas
-            .get_context("2d")
-            .expect("2d")
-            .expect("2d context")
-            .dyn_into()
-            .expect("a 2d context")
-    }
+    use web_sys::CanvasRenderingContext2d;
 
     /// How many pixels are within 30 (per channel) of `color`.
     fn count(ctx: &CanvasRenderingContext2d, w: f64, h: f64, color: [u8; 3]) -> usize {

@@ -388,38 +388,9 @@ fn reset_returns_to_sixty_degrees_about_one_two_two() {
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
+    use crate::common::browser::{canvas, pixel};
     use quaternion_playground::bindings::ConventionsScene;
     use quaternion_playground::renderer::BACKGROUND;
-    use wasm_bindgen::JsCast;
-    use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
-
-    fn canvas(width: u32, height: u32) -> CanvasRenderingContext2d {
-        let document = web_sys::window()
-            .expect("window")
-            .document()
-            .expect("document");
-        let canvas: HtmlCanvasElement = document
-            .create_element("canvas")
-            .expect("canvas")
-            .dyn_into()
-            .expect("a canvas");
-        canvas.set_width(width);
-        canvas.set_height(height);
-        canvas
-            .get_context("2d")
-            .expect("2d")
-            .expect("2d context")
-            .dyn_into()
-            .expect("a 2d context")
-    }
-
-    fn pixel(ctx: &CanvasRenderingContext2d, x: f64, y: f64) -> [u8; 3] {
-        let data = ctx
-            .get_image_data(x.round(), y.round(), 1.0, 1.0)
-            .expect("pixels")
-            .data();
-        [data[0], data[1], data[2]]
-    }
 
     fn numbers(values: js_sys::Array) -> Vec<f64> {
         values

@@ -130,3 +130,40 @@ pub fn assert_mat4(what: &str, actual: DMat4, expected: DMat4, tol: f64) {
         tol,
     );
 }
+
+/// Canvases for the pixel tests that run only in the browser.
+#[cfg(target_arch = "wasm32")]
+pub mod browser {
+    use wasm_bindgen::JsCast;
+    use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+    /// A new `width` x `height` canvas (not in the page) and its 2D context.
+    pub fn canvas(width: u32, height: u32) -> CanvasRenderingContext2d {
+        let document = web_sys::window()
+            .expect("window")
+            .document()
+            .expect("document");
+        let canvas: HtmlCanvasElement = document
+            .create_element("canvas")
+            .expect("canvas")
+            .dyn_into()
+            .expect("a canvas");
+        canvas.set_width(width);
+        canvas.set_height(height);
+        canvas
+            .get_context("2d")
+            .expect("2d")
+            .expect("2d context")
+            .dyn_into()
+            .expect("a 2d context")
+    }
+
+    /// The RGB of the pixel at (x, y), rounded to whole pixels.
+    pub fn pixel(ctx: &CanvasRenderingContext2d, x: f64, y: f64) -> [u8; 3] {
+        let data = ctx
+            .get_image_data(x.round(), y.round(), 1.0, 1.0)
+            .expect("pixels")
+            .data();
+        [data[0], data[1], data[2]]
+    }
+}

@@ -1,5 +1,6 @@
 // A canvas that fills its box, with one backing pixel per device pixel, and an animation loop.
 import { errorText } from './dom.js';
+import { emphasis } from './settings.js';
 
 /**
  * Keeps `canvas` (inside `box`) sized to its box times devicePixelRatio and calls
@@ -140,4 +141,20 @@ export function onDrag(element, onDragMove, { onStart = () => {}, onEnd = () => 
     element.removeEventListener('pointercancel', up);
     element.removeEventListener('lostpointercapture', up);
   };
+}
+
+/**
+ * Creates the scene class `SceneClass` (one of the core's scene classes) on the layout's canvas,
+ * keeps it sized to its box (redrawing after every resize) and sets the lecture-hall emphasis.
+ * Returns `{ scene, fit }`; call `fit.destroy()` and `scene.free()` when unmounting.
+ */
+export function attachScene(ui, SceneClass) {
+  const scene = new SceneClass(ui.ctx, 1, 1, 1);
+  const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
+    scene.resize(w, h, dpr);
+    scene.draw();
+  });
+  scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
+  scene.setEmphasis(emphasis());
+  return { scene, fit };
 }

@@ -4,7 +4,7 @@
 // of the components of p, q, pq and qp. Every number comes from the WASM core (AlgebraScene).
 import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, button } from '../lib/fields.js';
-import { fitCanvas } from '../lib/canvas.js';
+import { attachScene } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { fmt, formatQuaternion, formatVector, orderLabel } from '../lib/format.js';
 import { renderFormula, texNumber, texMatrix } from '../lib/formula.js';
@@ -38,13 +38,7 @@ export default {
         'Bar chart of the four components w (grey), x (red), y (green) and z (blue) of p, q, pq and qp, in four labelled groups with a number on each bar; a star and a dashed outline mark the components where pq and qp differ.',
     });
     const stage = ui.canvasBox.parentElement;
-    const scene = new core.AlgebraScene(ui.ctx, 1, 1, 1);
-    const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
-      scene.resize(w, h, dpr);
-      scene.draw();
-    });
-    scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
-    scene.setEmphasis(emphasis());
+    const { scene, fit } = attachScene(ui, core.AlgebraScene);
     scene.setComponentOrder(settings.get().order);
     const showMessage = (text) => setText(ui.message, text);
 

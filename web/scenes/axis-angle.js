@@ -5,7 +5,7 @@
 // orbits the camera. All the numbers come from the WASM core (AxisAngleScene).
 import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
-import { fitCanvas, animationLoop, onDrag } from '../lib/canvas.js';
+import { attachScene, animationLoop, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } from '../lib/format.js';
 import { renderFormula, texNumber, texMatrix } from '../lib/formula.js';
@@ -30,13 +30,7 @@ export default {
       canvasLabel:
         'A cube with its body axes x (red), y (green) and z (blue), turned about the rotation axis v (yellow, arrow at +v). The point p (magenta dot, labelled p) and its image q p q⁻¹ (cyan dot, labelled) lie on a circle about the axis; the cyan arc with an arrow is the path swept as θ grows from 0. Bottom right: a sphere gizmo showing the axis v as a yellow handle; drag on it to aim the axis.',
     });
-    const scene = new core.AxisAngleScene(ui.ctx, 1, 1, 1);
-    const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
-      scene.resize(w, h, dpr);
-      scene.draw();
-    });
-    scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
-    scene.setEmphasis(emphasis());
+    const { scene, fit } = attachScene(ui, core.AxisAngleScene);
     root.classList.add('aa-scene');
 
     // The two matrices side by side, under the picture (where there is room for them).

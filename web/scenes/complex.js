@@ -3,7 +3,7 @@
 // multiply). Every number comes from the WASM core's ComplexPlaneScene.
 import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, button } from '../lib/fields.js';
-import { fitCanvas, onDrag } from '../lib/canvas.js';
+import { attachScene, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { fmt, formatAngle, formatComplex, toUnit } from '../lib/format.js';
 import { renderFormula } from '../lib/formula.js';
@@ -45,13 +45,7 @@ export default {
         'The complex plane: real axis Re to the right, imaginary axis Im up, the unit circle, and arrows from the origin to z1 and z2 and to their sum, difference, product, quotient and the conjugate of z1, each labelled. Drag a point to move it; with the picture focused, the arrow keys move the selected point (Shift: ten times further), 1 and 2 select z1 or z2, and i multiplies z1 by i.',
     });
     ui.canvas.classList.add('complex-canvas');
-    const scene = new core.ComplexPlaneScene(ui.ctx, 1, 1, 1);
-    const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
-      scene.resize(w, h, dpr);
-      scene.draw();
-    });
-    scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
-    scene.setEmphasis(emphasis());
+    const { scene, fit } = attachScene(ui, core.ComplexPlaneScene);
     const showMessage = (text) => setText(ui.message, text);
 
     // Typed parts of z1 and z2: a bad value keeps the last good point (the core refuses it).

@@ -4,7 +4,7 @@
 // picture of the axes, a positive angle, v and v'.
 import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
-import { fitCanvas, onDrag } from '../lib/canvas.js';
+import { attachScene, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } from '../lib/format.js';
 import { renderFormula, texMatrix, texNumber } from '../lib/formula.js';
@@ -37,13 +37,7 @@ export default {
       canvasLabel:
         'A right-hand-rule picture: the axes x (red, to the right), y (green, up) and z (blue, towards you), the rotation axis a (yellow) with a curled arrow showing the direction of a positive angle, counter-clockwise seen from the tip of the axis, and the vector v (white) turned into v′ (violet) along a dashed path. Drag or use the arrow keys to orbit.',
     });
-    const scene = new core.ConventionsScene(ui.ctx, 1, 1, 1);
-    const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
-      scene.resize(w, h, dpr);
-      scene.draw();
-    });
-    scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
-    scene.setEmphasis(emphasis());
+    const { scene, fit } = attachScene(ui, core.ConventionsScene);
     const showMessage = (text) => setText(ui.message, text);
 
     // ---- the settings, for every scene ----

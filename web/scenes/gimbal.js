@@ -4,7 +4,7 @@
 // Euler-angle interpolation beside slerp. All arithmetic comes from the WASM core.
 import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
-import { fitCanvas, animationLoop, onDrag } from '../lib/canvas.js';
+import { attachScene, animationLoop, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { fmt, formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
@@ -26,13 +26,7 @@ export default {
       canvasLabel:
         'Three nested gimbal rings holding a cube with its body axes x (red), y (green) and z (blue). Each ring is coloured by the axis it turns about and labelled with its angle a, b or c. Near gimbal lock a yellow dashed line marks the lost axis and the locked rings glow; while interpolating, the path of a body axis tip is drawn solid orange for Euler angles and dashed cyan for slerp.',
     });
-    const scene = new core.GimbalScene(ui.ctx, 1, 1, 1);
-    const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
-      scene.resize(w, h, dpr);
-      scene.draw();
-    });
-    scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
-    scene.setEmphasis(emphasis());
+    const { scene, fit } = attachScene(ui, core.GimbalScene);
 
     const showMessage = (text) => setText(ui.message, text);
     const unit = () => settings.get().angleUnit;

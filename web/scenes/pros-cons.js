@@ -4,7 +4,7 @@
 // axis-angle and Euler decoding beside it. All numbers come from the WASM core.
 import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, button } from '../lib/fields.js';
-import { fitCanvas, onDrag } from '../lib/canvas.js';
+import { attachScene, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { fmt, formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
@@ -37,13 +37,7 @@ export default {
       ),
     );
 
-    const scene = new core.ProsConsScene(ui.ctx, 1, 1, 1);
-    const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
-      scene.resize(w, h, dpr);
-      scene.draw();
-    });
-    scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
-    scene.setEmphasis(emphasis());
+    const { scene, fit } = attachScene(ui, core.ProsConsScene);
 
     const showMessage = (text) => setText(ui.message, text);
 

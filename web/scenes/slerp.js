@@ -2,7 +2,7 @@
 // with the angular speed over t (flat only for slerp) and the lecture's two forms of slerp.
 import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
-import { fitCanvas, animationLoop, onDrag } from '../lib/canvas.js';
+import { attachScene, animationLoop, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { fmt, formatAngle, formatQuaternion, orderLabel, toUnit, fromUnit } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
@@ -44,13 +44,7 @@ export default {
       canvasLabel:
         'A unit sphere with the paths that lerp (pink, dashed, squares), nlerp (violet, triangles), slerp (cyan, dots) and slerp in the power form (white rings) trace from q0 to q1, a small cube with its body axes at the current t, and below a plot of the angular speed over t.',
     });
-    const scene = new core.SlerpScene(ui.ctx, 1, 1, 1);
-    const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
-      scene.resize(w, h, dpr);
-      scene.draw();
-    });
-    scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
-    scene.setEmphasis(emphasis());
+    const { scene, fit } = attachScene(ui, core.SlerpScene);
     scene.setDegrees(settings.get().angleUnit === 'deg');
 
     const showMessage = (text) => setText(ui.message, text);
