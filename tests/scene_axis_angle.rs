@@ -449,30 +449,13 @@ fn the_gizmo_is_drawn_in_front_of_the_scene_with_the_axis_handle_where_the_axis_
 mod in_the_browser {
     use super::*;
     use quaternion_playground::bindings::AxisAngleScene;
-    use wasm_bindgen::JsCast;
-    use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+    use web_sys::CanvasRenderingContext2d;
 
     const CW: f64 = 320.0;
     const CH: f64 = 240.0;
 
     fn canvas() -> CanvasRenderingContext2d {
-        let document = web_sys::window()
-            .expect("window")
-            .document()
-            .expect("document");
-        let canvas: HtmlCanvasElement = document
-            .create_element("canvas")
-            .expect("canvas")
-            .dyn_into()
-            .expect("a canvas");
-        canvas.set_width(CW as u32);
-        canvas.set_height(CH as u32);
-        canvas
-            .get_context("2d")
-            .expect("2d")
-            .expect("2d context")
-            .dyn_into()
-            .expect("a 2d context")
+        crate::common::browser::canvas(CW as u32, CH as u32)
     }
 
     fn pixel(ctx: &CanvasRenderingContext2d, at: [f64; 2]) -> [u8; 3] {

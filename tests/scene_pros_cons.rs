@@ -601,30 +601,13 @@ mod in_the_browser {
     use super::*;
     use quaternion_playground::bindings::ProsConsScene;
     use quaternion_playground::renderer::BACKGROUND;
-    use wasm_bindgen::JsCast;
-    use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+    use web_sys::CanvasRenderingContext2d;
 
     const W: f64 = 480.0;
     const H: f64 = 360.0;
 
     fn canvas() -> CanvasRenderingContext2d {
-        let document = web_sys::window()
-            .expect("window")
-            .document()
-            .expect("document");
-        let canvas: HtmlCanvasElement = document
-            .create_element("canvas")
-            .expect("canvas")
-            .dyn_into()
-            .expect("a canvas");
-        canvas.set_width(W as u32);
-        canvas.set_height(H as u32);
-        canvas
-            .get_context("2d")
-            .expect("2d")
-            .expect("2d context")
-            .dyn_into()
-            .expect("a 2d context")
+        crate::common::browser::canvas(W as u32, H as u32)
     }
 
     fn pixels(ctx: &CanvasRenderingContext2d) -> Vec<u8> {

@@ -512,30 +512,13 @@ fn following_lerp_through_zero_says_there_is_no_rotation_to_show() {
 mod in_the_browser {
     use super::*;
     use quaternion_playground::bindings::SlerpScene;
-    use wasm_bindgen::JsCast;
-    use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+    use web_sys::CanvasRenderingContext2d;
 
     const W: f64 = 400.0;
     const H: f64 = 460.0;
 
     fn canvas() -> CanvasRenderingContext2d {
-        let document = web_sys::window()
-            .expect("window")
-            .document()
-            .expect("document");
-        let canvas: HtmlCanvasElement = document
-            .create_element("canvas")
-            .expect("canvas")
-            .dyn_into()
-            .expect("a canvas");
-        canvas.set_width(W as u32);
-        canvas.set_height(H as u32);
-        canvas
-            .get_context("2d")
-            .expect("2d")
-            .expect("2d context")
-            .dyn_into()
-            .expect("a 2d context")
+        crate::common::browser::canvas(W as u32, H as u32)
     }
 
     #[wasm_bindgen_test]

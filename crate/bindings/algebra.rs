@@ -77,18 +77,6 @@ impl AlgebraScene {
         })
     }
 
-    /// Call after the canvas box changed size; the caller sets the canvas's pixel size to
-    /// `width * pixelRatio` by `height * pixelRatio`. On error the old size stays.
-    pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        self.surface.resize(width, height, pixel_ratio)
-    }
-
-    /// Scales line widths and text sizes (1 normally, e.g. 1.7 for a lecture hall; 0.5 to 4).
-    #[wasm_bindgen(js_name = setEmphasis)]
-    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
-        self.surface.set_emphasis(emphasis)
-    }
-
     /// The chart's component order: `"wxyz"` (the lecture's) or `"xyzw"`.
     #[wasm_bindgen(js_name = setComponentOrder)]
     pub fn set_component_order(&mut self, order: &str) -> Result<(), JsError> {
@@ -287,3 +275,5 @@ impl AlgebraScene {
         self.surface.paint(&drawn)
     }
 }
+
+super::surface::surface_methods!(AlgebraScene);

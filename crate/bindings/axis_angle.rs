@@ -40,18 +40,6 @@ impl AxisAngleScene {
         })
     }
 
-    /// Call after the canvas box changed size; the caller sets the canvas's pixel size to
-    /// `width * pixelRatio` by `height * pixelRatio`. On error the old size stays.
-    pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        self.surface.resize(width, height, pixel_ratio)
-    }
-
-    /// Scales line widths, text and dot sizes (1 normally, 1.7 in a lecture hall; 0.5 to 4).
-    #[wasm_bindgen(js_name = setEmphasis)]
-    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
-        self.surface.set_emphasis(emphasis)
-    }
-
     /// Sets the rotation axis `v` (any nonzero length; normalized). Throws for the zero axis or
     /// a non-finite component; the last good axis stays.
     #[wasm_bindgen(js_name = setAxis)]
@@ -201,3 +189,5 @@ impl AxisAngleScene {
         self.surface.paint(&drawn)
     }
 }
+
+super::surface::surface_methods!(AxisAngleScene);

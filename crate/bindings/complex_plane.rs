@@ -64,19 +64,6 @@ impl ComplexPlaneScene {
         })
     }
 
-    /// Call after the canvas box changed size; the caller sets the canvas's pixel size to
-    /// `width * pixelRatio` by `height * pixelRatio`. On error the old size stays.
-    pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        self.surface.resize(width, height, pixel_ratio)
-    }
-
-    /// Scales line widths, text sizes, arrowheads and the pick radius (1 normally, e.g. 1.7 for
-    /// a lecture hall; 0.5 to 4).
-    #[wasm_bindgen(js_name = setEmphasis)]
-    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
-        self.surface.set_emphasis(emphasis)
-    }
-
     /// Sets `z1` to `re + im i` and zooms to fit. Throws for NaN, Infinity or a value whose
     /// results overflow (e.g. `|z1|^2` for `|z1| > 1e154`); the old value stays.
     ///
@@ -272,3 +259,5 @@ impl ComplexPlaneScene {
         self.surface.paint(&drawn)
     }
 }
+
+super::surface::surface_methods!(ComplexPlaneScene);

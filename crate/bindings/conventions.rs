@@ -41,19 +41,6 @@ impl ConventionsScene {
         })
     }
 
-    /// Call after the canvas box changed size; the caller sets the canvas's pixel size to
-    /// `width * pixelRatio` by `height * pixelRatio`. On error the old size stays.
-    pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        self.surface.resize(width, height, pixel_ratio)
-    }
-
-    /// Scales line widths, text sizes and arrowheads (1 normally, e.g. 1.7 for a lecture hall;
-    /// 0.5 to 4).
-    #[wasm_bindgen(js_name = setEmphasis)]
-    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
-        self.surface.set_emphasis(emphasis)
-    }
-
     /// Sets the rotation axis `(x, y, z)`, any nonzero length (normalized). Throws for the zero
     /// axis or a non-finite component; the old axis stays.
     #[wasm_bindgen(js_name = setAxis)]
@@ -169,3 +156,5 @@ impl ConventionsScene {
         self.surface.paint(&drawn)
     }
 }
+
+super::surface::surface_methods!(ConventionsScene);

@@ -47,18 +47,6 @@ impl GimbalScene {
         })
     }
 
-    /// Call after the canvas box changed size; the caller sets the canvas's pixel size to
-    /// `width * pixelRatio` by `height * pixelRatio`. On error the old size stays.
-    pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        self.surface.resize(width, height, pixel_ratio)
-    }
-
-    /// Scales line widths and text sizes (1 normally, e.g. 1.7 for a lecture hall; 0.5 to 4).
-    #[wasm_bindgen(js_name = setEmphasis)]
-    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
-        self.surface.set_emphasis(emphasis)
-    }
-
     /// Orbits the camera by `d_yaw` and `d_pitch` radians (pitch kept within +-1.5).
     pub fn orbit(&mut self, d_yaw: f64, d_pitch: f64) -> Result<(), JsError> {
         finite_all("the orbit", &["yaw", "pitch"], &[d_yaw, d_pitch])?;
@@ -304,3 +292,5 @@ impl GimbalScene {
         self.surface.paint(&drawn)
     }
 }
+
+super::surface::surface_methods!(GimbalScene);

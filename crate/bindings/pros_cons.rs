@@ -42,17 +42,6 @@ impl ProsConsScene {
         })
     }
 
-    /// Call after the canvas box changed size. On error the old size stays.
-    pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        self.surface.resize(width, height, pixel_ratio)
-    }
-
-    /// Scales line widths, text sizes and the layout (1 normally, 1.7 in a lecture hall).
-    #[wasm_bindgen(js_name = setEmphasis)]
-    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
-        self.surface.set_emphasis(emphasis)
-    }
-
     /// The memory table as 12 numbers, 3 per row for Euler angles, quaternion, 3x3 matrix and
     /// 4x4 matrix: `[floats, bytes in f32, bytes in f64, ...]`, measured with
     /// `std::mem::size_of` on glam's `Vec3`, `Quat`, `Mat3`, `Mat4` and their f64 versions.
@@ -267,3 +256,5 @@ impl ProsConsScene {
             .map_err(|e| JsError::new(&format!("drawing on the canvas failed: {e:?}")))
     }
 }
+
+super::surface::surface_methods!(ProsConsScene);

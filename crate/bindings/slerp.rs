@@ -58,18 +58,6 @@ impl SlerpScene {
         })
     }
 
-    /// Call after the canvas box changed size; the caller sets the canvas's pixel size to
-    /// `width * pixelRatio` by `height * pixelRatio`. On error the old size stays.
-    pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        self.surface.resize(width, height, pixel_ratio)
-    }
-
-    /// Scales line widths and text sizes (1 normally, e.g. 1.7 for a lecture hall; 0.5 to 4).
-    #[wasm_bindgen(js_name = setEmphasis)]
-    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
-        self.surface.set_emphasis(emphasis)
-    }
-
     /// Puts every setting back (orientations, `t`, path, method, traced axis, camera).
     pub fn reset(&mut self) {
         self.state = Interpolation::default();
@@ -254,3 +242,5 @@ impl SlerpScene {
         self.surface.paint(&drawn)
     }
 }
+
+super::surface::surface_methods!(SlerpScene);

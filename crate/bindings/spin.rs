@@ -33,18 +33,6 @@ impl SpinScene {
         })
     }
 
-    /// Call after the canvas box changed size; the caller sets the canvas's pixel size to
-    /// `width * pixelRatio` by `height * pixelRatio`. On error the old size stays.
-    pub fn resize(&mut self, width: f64, height: f64, pixel_ratio: f64) -> Result<(), JsError> {
-        self.surface.resize(width, height, pixel_ratio)
-    }
-
-    /// Scales line widths and text sizes (1 normally, e.g. 1.6 for a lecture hall; 0.5 to 4).
-    #[wasm_bindgen(js_name = setEmphasis)]
-    pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), JsError> {
-        self.surface.set_emphasis(emphasis)
-    }
-
     /// Sets the rotation axis (normalized). Throws for the zero axis; the old axis stays.
     #[wasm_bindgen(js_name = setAxis)]
     pub fn set_axis(&mut self, x: f64, y: f64, z: f64) -> Result<(), JsError> {
@@ -110,3 +98,5 @@ impl SpinScene {
         self.surface.paint(&drawn)
     }
 }
+
+super::surface::surface_methods!(SpinScene);

@@ -60,3 +60,30 @@ impl Surface {
             .map_err(|e| JsError::new(&format!("drawing on the canvas failed: {e:?}")))
     }
 }
+
+/// The methods every scene class shares, delegated to its `surface` field:
+/// `resize(width, height, pixelRatio)` and `setEmphasis(emphasis)`.
+macro_rules! surface_methods {
+    ($scene:ident) => {
+        #[wasm_bindgen::prelude::wasm_bindgen]
+        impl $scene {
+            /// Call after the canvas box changed size; the caller sets the canvas's pixel size to
+            /// `width * pixelRatio` by `height * pixelRatio`. On error the old size stays.
+            pub fn resize(
+                &mut self,
+                width: f64,
+                height: f64,
+                pixel_ratio: f64,
+            ) -> Result<(), wasm_bindgen::JsError> {
+                self.surface.resize(width, height, pixel_ratio)
+            }
+
+            /// Scales line widths and text sizes (1 normally, 1.7 in a lecture hall; 0.5 to 4).
+            #[wasm_bindgen(js_name = setEmphasis)]
+            pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), wasm_bindgen::JsError> {
+                self.surface.set_emphasis(emphasis)
+            }
+        }
+    };
+}
+pub(crate) use surface_methods;
