@@ -54,6 +54,20 @@ pub struct Projected {
 }
 
 impl Camera {
+    /// Puts the camera at `yaw` and `pitch` radians (as in a shared link): the yaw is wrapped
+    /// into `[0, 2 pi)` and the pitch kept within `+-1.5` (just short of straight down or up).
+    ///
+    /// Errors: NaN or infinity gives [`MathError::NotFinite`]; the camera stays.
+    ///
+    /// Example: `set_orbit(-0.5, 2.0)` gives yaw `2 pi - 0.5` and pitch `1.5`.
+    pub fn set_orbit(&mut self, yaw: f64, pitch: f64) -> MathResult<()> {
+        finite("the camera yaw", yaw)?;
+        finite("the camera pitch", pitch)?;
+        self.yaw = yaw.rem_euclid(std::f64::consts::TAU);
+        self.pitch = pitch.clamp(-1.5, 1.5);
+        Ok(())
+    }
+
     /// The rotation that takes world coordinates to camera coordinates:
     /// first `-yaw` about y, then `pitch` about x.
     pub fn view(&self) -> DQuat {

@@ -1,9 +1,13 @@
 // Quaternion Playground: the shell. Loads the WASM core, lists the scenes in the lecture's
-// order, mounts the one named in the address (index.html#slerp), and steps through them like
-// slides (PageUp/PageDown, or the arrow keys outside a control).
+// order, mounts the one named in the address (index.html#slerp, or with its state,
+// index.html#slerp?v=1&t=0.3&...: see lib/state.js), keeps the address in step with the
+// scene's state, and steps through the scenes like slides (PageUp/PageDown, or the arrow keys
+// outside a control).
 import init, * as core from './pkg/quaternion_playground.js';
 import { el, errorText } from './lib/dom.js';
-import { settings } from './lib/settings.js';
+import { quote } from './lib/state.js';
+import { createSettings } from './lib/settings.js';
+import { hostScene } from './lib/host.js';
 import { SCENES } from './scenes/index.js';
 
 const nav = document.getElementById('scene-nav');
@@ -11,23 +15,36 @@ const root = document.getElementById('scene-root');
 const status = document.getElementById('app-status');
 const lectureToggle = document.getElementById('lecture-toggle');
 
-let current = null; // { scene, instance }
+const settings = createSettings({ persist: true });
+let current = null; // { scene, host, instance }
 
-function sceneFromHash() {
-  const id = decodeURIComponent(location.hash.replace(/^#/, ''));
-  return SCENES.find((s) => s.id === id) ?? null;
+/** The scene id and the link parameters of the address: `#slerp?v=1&t=0.3`. */
+function parseHash() {
+  const hash = location.hash.replace(/^#/, '');
+  const at = hash.indexOf('?');
+  let id = at < 0 ? hash : hash.slice(0, at);
+  try {
+    id = decodeURIComponent(id);
+  } catch {
+    // a broken %-escape: shown as typed
+  }
+  return { id, query: at < 0 ? null : hash.slice(at + 1) };
 }
 
-function mount(scene) {
-  if (current?.scene === scene) return;
+function mount(scene, query) {
+  if (current?.scene === scene) {
+    // The same scene with another state (a pasted link, Back): show it.
+    if (query !== null && current.host && query !== current.host.link()) current.host.load(new URLSearchParams(query));
+    return;
+  }
   if (current) {
     try {
-      current.instance?.unmount();
+      current.host?.unmount();
     } catch (err) {
       console.error(err);
     }
   }
-  current = { scene, instance: null };
+  current = { scene, host: null, instance: null };
   for (const link of nav.querySelectorAll('a')) {
     if (link.dataset.scene === scene.id) link.setAttribute('aria-current', 'page');
     else link.removeAttribute('aria-current');
@@ -35,7 +52,15 @@ function mount(scene) {
   document.title = `${scene.title} · Quaternion Playground`;
   root.dataset.scene = scene.id;
   try {
-    current.instance = scene.mount(root, { core, settings });
+    const host = hostScene(root, scene, {
+      core,
+      settings,
+      share: { base: new URL('.', location.href).href },
+      onChange: (link) => history.replaceState(null, '', `#${scene.id}?${link}`),
+    });
+    current.host = host;
+    current.instance = host.instance;
+    if (query !== null) host.load(new URLSearchParams(query));
   } catch (err) {
     root.replaceChildren(el('p', { class: 'message has-message', role: 'alert' }, `This scene could not start: ${errorText(err)}`));
     console.error(err);
@@ -43,13 +68,14 @@ function mount(scene) {
 }
 
 function route() {
-  const scene = sceneFromHash();
+  const { id, query } = parseHash();
+  const scene = SCENES.find((s) => s.id === id) ?? null;
   if (scene) {
     status.textContent = '';
-    mount(scene);
+    mount(scene, query);
   } else {
-    if (location.hash && location.hash !== '#') status.textContent = `There is no scene "${decodeURIComponent(location.hash.slice(1)).slice(0, 40)}"; showing the first one.`;
-    mount(SCENES[0]);
+    if (id) status.textContent = `There is no scene ${quote(id)}; showing the first one.`;
+    mount(SCENES[0], null);
   }
 }
 
@@ -105,6 +131,9 @@ async function main() {
     },
     get instance() {
       return current?.instance ?? null;
+    },
+    get host() {
+      return current?.host ?? null;
     },
     memoryBytes: () => wasm.memory.buffer.byteLength,
   };

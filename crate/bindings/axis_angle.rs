@@ -191,3 +191,4 @@ impl AxisAngleScene {
 }
 
 super::surface::surface_methods!(AxisAngleScene);
+super::surface::camera_methods!(AxisAngleScene, |this| &mut this.state.camera);

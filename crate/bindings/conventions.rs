@@ -158,3 +158,4 @@ impl ConventionsScene {
 }
 
 super::surface::surface_methods!(ConventionsScene);
+super::surface::camera_methods!(ConventionsScene, |this| &mut this.state.camera);

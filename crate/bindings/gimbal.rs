@@ -294,3 +294,4 @@ impl GimbalScene {
 }
 
 super::surface::surface_methods!(GimbalScene);
+super::surface::camera_methods!(GimbalScene, |this| &mut this.gimbal.camera);

@@ -258,3 +258,4 @@ impl ProsConsScene {
 }
 
 super::surface::surface_methods!(ProsConsScene);
+super::surface::camera_methods!(ProsConsScene, |this| &mut this.scene.camera);

@@ -244,3 +244,4 @@ impl SlerpScene {
 }
 
 super::surface::surface_methods!(SlerpScene);
+super::surface::camera_methods!(SlerpScene, |this| this.state.camera_mut());

@@ -100,3 +100,4 @@ impl SpinScene {
 }
 
 super::surface::surface_methods!(SpinScene);
+super::surface::camera_methods!(SpinScene, |this| &mut this.camera);

@@ -87,3 +87,29 @@ macro_rules! surface_methods {
     };
 }
 pub(crate) use surface_methods;
+
+/// `camera()` and `setCamera(yaw, pitch)` for a scene class with an orbiting camera, reached
+/// from `self` by `$camera` (a place expression such as `self.state.camera`), so a shared
+/// link can restore where the viewer stood.
+macro_rules! camera_methods {
+    ($scene:ident, |$this:ident| $camera:expr) => {
+        #[wasm_bindgen::prelude::wasm_bindgen]
+        impl $scene {
+            /// The camera as `[yaw, pitch]` in radians (yaw in `[0, 2 pi)`, pitch in `+-1.5`).
+            pub fn camera(&mut self) -> js_sys::Array {
+                let $this = self;
+                let c = *($camera);
+                super::array(&[c.yaw, c.pitch])
+            }
+
+            /// Puts the camera at `yaw` and `pitch` radians: the yaw wraps into `[0, 2 pi)`, the
+            /// pitch is kept within `+-1.5`. NaN or infinity throws and the camera stays.
+            #[wasm_bindgen(js_name = setCamera)]
+            pub fn set_camera(&mut self, yaw: f64, pitch: f64) -> Result<(), wasm_bindgen::JsError> {
+                let $this = self;
+                ($camera).set_orbit(yaw, pitch).map_err(super::js)
+            }
+        }
+    };
+}
+pub(crate) use camera_methods;

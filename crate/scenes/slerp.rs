@@ -347,6 +347,11 @@ impl Interpolation {
         self.camera = default_camera();
     }
 
+    /// The camera, to change in place (e.g. [`Camera::set_orbit`]).
+    pub fn camera_mut(&mut self) -> &mut Camera {
+        &mut self.camera
+    }
+
     /// Turns the start or the end orientation as seen on screen: `right` radians about the
     /// screen's up axis (a drag to the right turns the front to the right) and `down` radians
     /// about the screen's right axis (a drag down turns the top towards the viewer), applied in

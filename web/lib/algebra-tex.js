@@ -1,13 +1,12 @@
 // Helpers of the quaternion-algebra scene (scene 2): component order and TeX tuples that follow
 // the playground's settings. Formatting only; every number comes from the WASM core.
-import { settings } from './settings.js';
 import { texNumber } from './formula.js';
 
 /** Component indices of [w, x, y, z] in the chosen display order. */
-export const componentOrder = (order = settings.get().order) => (order === 'xyzw' ? [1, 2, 3, 0] : [0, 1, 2, 3]);
+export const componentOrder = (order) => (order === 'xyzw' ? [1, 2, 3, 0] : [0, 1, 2, 3]);
 
 /** The component names in the chosen display order, e.g. ['w', 'x', 'y', 'z']. */
-export const componentNames = (order = settings.get().order) => componentOrder(order).map((i) => 'wxyz'[i]);
+export const componentNames = (order) => componentOrder(order).map((i) => 'wxyz'[i]);
 
 /** 0 decimals when every value is an integer (up to rounding), else `digits`. */
 export function digitsFor(values, digits = 3) {
@@ -15,7 +14,7 @@ export function digitsFor(values, digits = 3) {
 }
 
 /** A quaternion [w, x, y, z] as a TeX tuple in the chosen display order. */
-export function texQuaternion(wxyz, digits = 3, order = settings.get().order) {
+export function texQuaternion(wxyz, digits, order) {
   return `(${componentOrder(order)
     .map((i) => texNumber(wxyz[i], digits))
     .join(',\\ ')})`;

@@ -49,6 +49,9 @@ export function fitCanvas(box, canvas, onResize) {
   };
 }
 
+/** Whether the user asked the system for reduced motion (then nothing plays by itself). */
+export const prefersReducedMotion = () => window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+
 /**
  * An animation loop: `step(dt)` once per frame while playing (dt in seconds, at most 0.1).
  * Starts paused when the user prefers reduced motion. `onError(message)` stops the loop.
@@ -145,16 +148,17 @@ export function onDrag(element, onDragMove, { onStart = () => {}, onEnd = () => 
 
 /**
  * Creates the scene class `SceneClass` (one of the core's scene classes) on the layout's canvas,
- * keeps it sized to its box (redrawing after every resize) and sets the lecture-hall emphasis.
+ * keeps it sized to its box (redrawing after every resize) and sets the lecture-hall emphasis
+ * of the scene's `settings`.
  * Returns `{ scene, fit }`; call `fit.destroy()` and `scene.free()` when unmounting.
  */
-export function attachScene(ui, SceneClass) {
+export function attachScene(ui, SceneClass, settings) {
   const scene = new SceneClass(ui.ctx, 1, 1, 1);
   const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
     scene.resize(w, h, dpr);
     scene.draw();
   });
   scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
-  scene.setEmphasis(emphasis());
+  scene.setEmphasis(emphasis(settings.get()));
   return { scene, fit };
 }

@@ -1,7 +1,6 @@
 // Number formatting for the complex-numbers scene's formulas and readouts (the numbers come
 // from the WASM core; these only turn them into text).
 import { texNumber } from './formula.js';
-import { fmt } from './format.js';
 
 /** A number for a formula with at most `digits` decimals and no trailing zeros: 1.5, -0.25, 2. */
 export function texShort(v, digits = 3) {
@@ -29,4 +28,4 @@ export function texComplex(re, im, digits = 3) {
 export const texParenComplex = (re, im, digits = 3) => `(${texComplex(re, im, digits)})`;
 
 /** A complex number as the lecture's ordered pair, "(-1.0000, 0.0000)". */
-export const formatPair = ([re, im]) => `(${fmt(re)}, ${fmt(im)})`;
+export const formatPair = ([re, im], fmt) => `(${fmt(re)}, ${fmt(im)})`;

@@ -35,3 +35,6 @@ export function setText(element, text) {
 
 /** The message of a thrown value, for showing to the user as plain text. */
 export const errorText = (err) => (err instanceof Error ? err.message : String(err));
+
+/** Whether `element` has the focus, also inside a shadow root (an embedded scene). */
+export const isFocused = (element) => element.getRootNode().activeElement === element;

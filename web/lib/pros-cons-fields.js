@@ -1,8 +1,6 @@
 // Controls and number formats of the pros-and-cons scene that the shared libraries do not have:
 // a labelled select, a labelled checkbox, and scientific notation for tiny errors.
 import { el } from './dom.js';
-import { settings } from './settings.js';
-import { toUnit } from './format.js';
 
 let nextId = 0;
 
@@ -47,4 +45,4 @@ export function checkboxField({ label, name, checked = false, onValue }) {
 export const sci = (v, digits = 2) => (v === 0 ? '0' : Number.isFinite(v) ? v.toExponential(digits) : String(v));
 
 /** A small angle given in radians, in scientific notation in the chosen unit: "3.2e-5 rad". */
-export const sciAngle = (radians, unit = settings.get().angleUnit) => `${sci(toUnit(radians, unit))}${unit === 'deg' ? '°' : ' rad'}`;
+export const sciAngle = (radians, unit) => `${sci(unit === 'deg' ? (radians * 180) / Math.PI : radians)}${unit === 'deg' ? '°' : ' rad'}`;

@@ -1,5 +1,6 @@
-// The playground-wide settings: chosen in the Conventions scene (and the header), applied to
-// every scene's readouts. Kept in memory and, where allowed, in localStorage.
+// The playground's settings: chosen in the Conventions scene (and the header), applied to every
+// scene's readouts. The full page keeps one set, in memory and, where allowed, in localStorage;
+// every embedded scene gets a set of its own (`createSettings()`), so embeds never share state.
 
 const DEFAULTS = Object.freeze({
   order: 'wxyz', // or 'xyzw': how quaternion components are listed in readouts
@@ -17,8 +18,9 @@ const VALID = {
 
 const KEY = 'quaternion-playground.settings.v1';
 
-function load() {
+function load(persist) {
   const state = { ...DEFAULTS };
+  if (!persist) return state;
   try {
     const saved = JSON.parse(globalThis.localStorage?.getItem(KEY) ?? 'null');
     if (saved && typeof saved === 'object') {
@@ -32,37 +34,51 @@ function load() {
   return state;
 }
 
-let state = load();
-const listeners = new Set();
+/**
+ * A set of settings: `{ get, set, subscribe, reset, DEFAULTS }`. With `persist`, the values are
+ * read from and saved to localStorage (where the browser allows it; a sandboxed frame does not).
+ */
+export function createSettings({ persist = false, initial = {} } = {}) {
+  let state = load(persist);
+  for (const [name, value] of Object.entries(initial)) {
+    if (Object.hasOwn(DEFAULTS, name) && VALID[name](value)) state[name] = value;
+  }
+  const listeners = new Set();
+  const settings = {
+    /** The current settings (a frozen copy). */
+    get: () => Object.freeze({ ...state }),
+    /** Changes some settings; unknown names and invalid values are ignored. */
+    set(changes) {
+      const next = { ...state };
+      for (const [name, value] of Object.entries(changes)) {
+        if (Object.hasOwn(DEFAULTS, name) && VALID[name](value)) next[name] = value;
+      }
+      if (Object.keys(DEFAULTS).every((n) => next[n] === state[n])) return;
+      state = next;
+      if (persist) {
+        try {
+          globalThis.localStorage?.setItem(KEY, JSON.stringify(state));
+        } catch {
+          // not persisted; still applied
+        }
+      }
+      for (const listener of listeners) listener(settings.get());
+    },
+    /** Calls `listener(settings)` after every change; returns the function that unsubscribes. */
+    subscribe(listener) {
+      listeners.add(listener);
+      return () => listeners.delete(listener);
+    },
+    reset() {
+      settings.set({ ...DEFAULTS });
+    },
+    DEFAULTS,
+  };
+  return settings;
+}
 
-export const settings = {
-  /** The current settings (a frozen copy). */
-  get: () => Object.freeze({ ...state }),
-  /** Changes some settings; unknown names and invalid values are ignored. */
-  set(changes) {
-    const next = { ...state };
-    for (const [name, value] of Object.entries(changes)) {
-      if (Object.hasOwn(DEFAULTS, name) && VALID[name](value)) next[name] = value;
-    }
-    if (Object.keys(DEFAULTS).every((n) => next[n] === state[n])) return;
-    state = next;
-    try {
-      globalThis.localStorage?.setItem(KEY, JSON.stringify(state));
-    } catch {
-      // not persisted; still applied
-    }
-    for (const listener of listeners) listener(settings.get());
-  },
-  /** Calls `listener(settings)` after every change; returns the function that unsubscribes. */
-  subscribe(listener) {
-    listeners.add(listener);
-    return () => listeners.delete(listener);
-  },
-  reset() {
-    settings.set({ ...DEFAULTS });
-  },
-  DEFAULTS,
-};
+export const SETTINGS_DEFAULTS = DEFAULTS;
+export const SETTINGS_VALID = VALID;
 
 /** The line and text scale of the canvas renderers for the current mode. */
-export const emphasis = (s = settings.get()) => (s.lecture ? 1.7 : 1);
+export const emphasis = (s) => (s.lecture ? 1.7 : 1);

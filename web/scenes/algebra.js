@@ -6,7 +6,7 @@ import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, button } from '../lib/fields.js';
 import { attachScene } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
-import { fmt, formatQuaternion, formatVector, orderLabel } from '../lib/format.js';
+import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber, texMatrix } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { componentNames, componentOrder, digitsFor, minusSign, texQuaternion } from '../lib/algebra-tex.js';
@@ -30,6 +30,7 @@ export default {
   title: 'Quaternion algebra',
   summary: 'p + q, pq \u2260 qp, the matrix P, conjugate, norm and inverse',
   mount(root, { core, settings }) {
+    const { fmt, formatQuaternion, formatVector, orderLabel } = createFormat(settings);
     const ui = sceneLayout(root, {
       title: 'Quaternion algebra',
       intro:
@@ -38,7 +39,7 @@ export default {
         'Bar chart of the four components w (grey), x (red), y (green) and z (blue) of p, q, pq and qp, in four labelled groups with a number on each bar; a star and a dashed outline mark the components where pq and qp differ.',
     });
     const stage = ui.canvasBox.parentElement;
-    const { scene, fit } = attachScene(ui, core.AlgebraScene);
+    const { scene, fit } = attachScene(ui, core.AlgebraScene, settings);
     scene.setComponentOrder(settings.get().order);
     const showMessage = (text) => setText(ui.message, text);
 
@@ -114,7 +115,7 @@ export default {
     function orderEditors() {
       for (const which of ['p', 'q']) {
         const { rows, box } = editors[which];
-        for (const i of componentOrder()) box.append(rows[i].element);
+        for (const i of componentOrder(settings.get().order)) box.append(rows[i].element);
       }
     }
 
@@ -210,7 +211,7 @@ export default {
         'tr',
         {},
         el('th', { scope: 'row' }, name),
-        componentOrder().map((i) => el('td', { class: differs?.[i] ? 'mark-diff' : null, dataset: { component: NAMES[i] } }, fmt(values[i]))),
+        componentOrder(settings.get().order).map((i) => el('td', { class: differs?.[i] ? 'mark-diff' : null, dataset: { component: NAMES[i] } }, fmt(values[i]))),
       );
     }
 
@@ -257,7 +258,7 @@ export default {
       );
 
       // Side by side.
-      const names = componentNames();
+      const names = componentNames(settings.get().order);
       compare.replaceChildren(
         el('caption', {}, `Components in the order ${orderLabel()}; * marks where pq and qp differ`),
         el('thead', {}, el('tr', {}, el('th', { scope: 'col' }, ''), names.map((n) => el('th', { scope: 'col' }, n)))),
@@ -289,12 +290,12 @@ export default {
       // Conjugate, norm, inverse.
       const dq = digitsFor([...conj, norm2]);
       const lines = [
-        `q^* = ${texQuaternion(conj, dq)}`,
+        `q^* = ${texQuaternion(conj, dq, settings.get().order)}`,
         `|q| = \\sqrt{q_0^2 + q_1^2 + q_2^2 + q_3^2} = ${texNumber(norm, digitsFor([norm]))}`,
-        `q^{-1} = \\frac{q^*}{|q|^2} = \\frac{${texQuaternion(conj, dq)}}{${texNumber(norm2, dq)}}`,
+        `q^{-1} = \\frac{q^*}{|q|^2} = \\frac{${texQuaternion(conj, dq, settings.get().order)}}{${texNumber(norm2, dq)}}`,
       ];
       if (inverse) {
-        lines.push(`q^{-1} = ${texQuaternion(inverse, digitsFor(inverse))}`, `q\\,q^{-1} = ${texQuaternion(check, digitsFor(check))} = 1`);
+        lines.push(`q^{-1} = ${texQuaternion(inverse, digitsFor(inverse), settings.get().order)}`, `q\\,q^{-1} = ${texQuaternion(check, digitsFor(check), settings.get().order)} = 1`);
       } else {
         lines.push(`\\text{has no value: } |q|^2 = 0`);
       }
@@ -306,7 +307,7 @@ export default {
       const dr = digitsFor([...p, ...q, ...pure, ...sq]);
       renderFormula(
         realFormula,
-        `\\begin{gathered} u\\,u' = (0, ${texVector(p, dr)})\\,(0, ${texVector(q, dr)}) = (-u \\cdot u',\\ u \\times u') \\\\ u\\,u' = ${texQuaternion(pure, dr)} \\\\ s\\,q = (${texNumber(p[0], dr)}, 0, 0, 0)\\,q = ${texQuaternion(sq, dr)} = q\\,s \\end{gathered}`,
+        `\\begin{gathered} u\\,u' = (0, ${texVector(p, dr)})\\,(0, ${texVector(q, dr)}) = (-u \\cdot u',\\ u \\times u') \\\\ u\\,u' = ${texQuaternion(pure, dr, settings.get().order)} \\\\ s\\,q = (${texNumber(p[0], dr)}, 0, 0, 0)\\,q = ${texQuaternion(sq, dr, settings.get().order)} = q\\,s \\end{gathered}`,
       );
 
       // The live readout.
@@ -330,7 +331,7 @@ export default {
       .join(', ')})`;
 
     const unsubscribe = settings.subscribe((s) => {
-      scene.setEmphasis(emphasis());
+      scene.setEmphasis(emphasis(settings.get()));
       scene.setComponentOrder(s.order);
       orderEditors();
       refresh();

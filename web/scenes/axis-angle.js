@@ -3,11 +3,11 @@
 // lecture's axis-angle matrix and R_q are shown side by side (they are equal). The axis is set
 // by dragging on the sphere gizmo (bottom right of the canvas) or by typing; dragging elsewhere
 // orbits the camera. All the numbers come from the WASM core (AxisAngleScene).
-import { el, errorText, setText } from '../lib/dom.js';
+import { el, errorText, setText, isFocused } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
 import { attachScene, animationLoop, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
-import { formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } from '../lib/format.js';
+import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber, texMatrix } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { texAngle, texScientific, rowsOf, scientific } from '../lib/axis-angle-tex.js';
@@ -23,6 +23,7 @@ export default {
   title: 'Axis-angle rotation',
   summary: 'q = (cos θ/2, v sin θ/2) turns a cube about an axis',
   mount(root, { core, settings }) {
+    const { formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
       title: 'Axis-angle rotation',
       intro:
@@ -30,7 +31,7 @@ export default {
       canvasLabel:
         'A cube with its body axes x (red), y (green) and z (blue), turned about the rotation axis v (yellow, arrow at +v). The point p (magenta dot, labelled p) and its image q p q⁻¹ (cyan dot, labelled) lie on a circle about the axis; the cyan arc with an arrow is the path swept as θ grows from 0. Bottom right: a sphere gizmo showing the axis v as a yellow handle; drag on it to aim the axis.',
     });
-    const { scene, fit } = attachScene(ui, core.AxisAngleScene);
+    const { scene, fit } = attachScene(ui, core.AxisAngleScene, settings);
     root.classList.add('aa-scene');
 
     // The two matrices side by side, under the picture (where there is room for them).
@@ -112,11 +113,11 @@ export default {
     });
     const angleUnit = angleField.element.querySelector('.unit');
     const showAngleInField = () => {
-      if (document.activeElement !== angleField.input) angleField.set(toUnit(scene.angle), 4);
+      if (!isFocused(angleField.input)) angleField.set(toUnit(scene.angle), 4);
     };
     const showAngle = () => {
       showAngleInField();
-      if (document.activeElement !== angleSlider.input) angleSlider.set(scene.turnAngle);
+      if (!isFocused(angleSlider.input)) angleSlider.set(scene.turnAngle);
     };
 
     const play = button('Pause', () => loop.toggle(), { class: 'primary', 'data-action': 'play' });

@@ -1,11 +1,11 @@
 // Scene 1, complex numbers: z = a + bi as a 2D vector; the four operations of the lecture as
 // arrows on the complex plane, and multiplication as rotation (the angles add, the lengths
 // multiply). Every number comes from the WASM core's ComplexPlaneScene.
-import { el, errorText, setText } from '../lib/dom.js';
+import { el, errorText, setText, isFocused } from '../lib/dom.js';
 import { numberField, button } from '../lib/fields.js';
 import { attachScene, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
-import { fmt, formatAngle, formatComplex, toUnit } from '../lib/format.js';
+import { createFormat } from '../lib/format.js';
 import { renderFormula } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { formatPair, texComplex, texParenComplex, texShort, texTerm } from '../lib/complex-format.js';
@@ -37,6 +37,7 @@ export default {
   title: 'Complex numbers',
   summary: 'z = a + bi is a 2D vector; multiplying turns it',
   mount(root, { core, settings }) {
+    const { fmt, formatAngle, formatComplex, toUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
       title: 'Complex numbers',
       intro:
@@ -45,7 +46,7 @@ export default {
         'The complex plane: real axis Re to the right, imaginary axis Im up, the unit circle, and arrows from the origin to z1 and z2 and to their sum, difference, product, quotient and the conjugate of z1, each labelled. Drag a point to move it; with the picture focused, the arrow keys move the selected point (Shift: ten times further), 1 and 2 select z1 or z2, and i multiplies z1 by i.',
     });
     ui.canvas.classList.add('complex-canvas');
-    const { scene, fit } = attachScene(ui, core.ComplexPlaneScene);
+    const { scene, fit } = attachScene(ui, core.ComplexPlaneScene, settings);
     const showMessage = (text) => setText(ui.message, text);
 
     // Typed parts of z1 and z2: a bad value keeps the last good point (the core refuses it).
@@ -196,7 +197,7 @@ export default {
       setText(out['z1 / z2'], r.quotient ? c(r.quotient) : `undefined: ${r.quotientError}`);
       setText(out['z1*'], `${c(r.conjugate)} (z1 mirrored in the real axis)`);
       setText(out['z1 z1*'], `(${c(r.z1)})(${c(r.conjugate)}) = ${c(r.z1z1Conjugate)} = |z1|² = ${fmt(r.abs1Squared)}, a real number`);
-      setText(out['i²'], `i² = (0, 1)(0, 1) = ${formatPair(r.iSquared)} = ${fmt(r.iSquared[0])}`);
+      setText(out['i²'], `i² = (0, 1)(0, 1) = ${formatPair(r.iSquared, fmt)} = ${fmt(r.iSquared[0])}`);
       if (r.turns > 0) {
         const n = superscript(r.turns);
         setText(out['times i'], `z1 = (${c(r.before)}) × i${n}, and i${n} = ${c(r.iPower)}: turned by ${angle(r.turnAngle)}, length unchanged`);
@@ -250,7 +251,7 @@ export default {
       const values = { 'z1-re': r.z1[0], 'z1-im': r.z1[1], 'z2-re': r.z2[0], 'z2-im': r.z2[1] };
       for (const [name, field] of Object.entries(fields)) {
         // Never rewrite the field being typed in ("1." would become "1").
-        if (document.activeElement !== field.input) field.set(values[name], 6);
+        if (!isFocused(field.input)) field.set(values[name], 6);
       }
       radios.forEach((radio, i) => {
         radio.checked = r.selected === i + 1;
@@ -343,7 +344,7 @@ export default {
     ui.canvas.addEventListener('keydown', keydown);
 
     const unsubscribe = settings.subscribe(() => {
-      scene.setEmphasis(emphasis());
+      scene.setEmphasis(emphasis(settings.get()));
       refresh();
     });
     refresh();

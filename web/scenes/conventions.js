@@ -6,7 +6,7 @@ import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
 import { attachScene, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
-import { formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } from '../lib/format.js';
+import { createFormat } from '../lib/format.js';
 import { renderFormula, texMatrix, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { choiceGroup } from '../lib/conventions-choice.js';
@@ -30,6 +30,7 @@ export default {
   title: 'Conventions',
   summary: 'wxyz or xyzw, radians or degrees, R_q or its transpose, right-handed',
   mount(root, { core, settings }) {
+    const { formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
       title: 'Conventions',
       intro:
@@ -37,7 +38,7 @@ export default {
       canvasLabel:
         'A right-hand-rule picture: the axes x (red, to the right), y (green, up) and z (blue, towards you), the rotation axis a (yellow) with a curled arrow showing the direction of a positive angle, counter-clockwise seen from the tip of the axis, and the vector v (white) turned into v′ (violet) along a dashed path. Drag or use the arrow keys to orbit.',
     });
-    const { scene, fit } = attachScene(ui, core.ConventionsScene);
+    const { scene, fit } = attachScene(ui, core.ConventionsScene, settings);
     const showMessage = (text) => setText(ui.message, text);
 
     // ---- the settings, for every scene ----
@@ -287,7 +288,7 @@ export default {
       digits.set(s.digits);
       angleField.set(toUnit(scene.angle));
       setText(angleUnitText, ` (${s.angleUnit})`);
-      scene.setEmphasis(emphasis());
+      scene.setEmphasis(emphasis(settings.get()));
       refresh();
     };
 

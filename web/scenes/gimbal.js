@@ -2,11 +2,11 @@
 // of ±90° the first and third rings turn about the same axis and one degree of freedom is lost.
 // The same orientation as a quaternion, a quaternion turn the locked gimbal cannot make, and
 // Euler-angle interpolation beside slerp. All arithmetic comes from the WASM core.
-import { el, errorText, setText } from '../lib/dom.js';
+import { el, errorText, setText, isFocused } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
 import { attachScene, animationLoop, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
-import { fmt, formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } from '../lib/format.js';
+import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { ORDER_GROUPS, ANGLE_NAMES, AXIS_NAMES, RING_NAMES, LOCK_MESSAGE, degrees, radians, texAngle, texTuple, describeOrder } from '../lib/gimbal-format.js';
@@ -19,6 +19,7 @@ export default {
   title: 'Gimbal lock',
   summary: 'Euler angles lose a degree of freedom at ±90°; quaternions do not',
   mount(root, { core, settings }) {
+    const { fmt, formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
       title: 'Gimbal lock',
       intro:
@@ -26,7 +27,7 @@ export default {
       canvasLabel:
         'Three nested gimbal rings holding a cube with its body axes x (red), y (green) and z (blue). Each ring is coloured by the axis it turns about and labelled with its angle a, b or c. Near gimbal lock a yellow dashed line marks the lost axis and the locked rings glow; while interpolating, the path of a body axis tip is drawn solid orange for Euler angles and dashed cyan for slerp.',
     });
-    const { scene, fit } = attachScene(ui, core.GimbalScene);
+    const { scene, fit } = attachScene(ui, core.GimbalScene, settings);
 
     const showMessage = (text) => setText(ui.message, text);
     const unit = () => settings.get().angleUnit;
@@ -190,7 +191,7 @@ export default {
         c.range.set(Math.round(degrees(angles[i])));
         setText(c.output, formatAngle(angles[i]));
         setText(c.unitSpan, ` (${unitLabel()})`);
-        if (document.activeElement !== c.field.input) c.field.set(toUnit(angles[i]), 6);
+        if (!isFocused(c.field.input)) c.field.set(toUnit(angles[i]), 6);
       });
 
       // Lock status, the message the live region announces.
@@ -284,7 +285,7 @@ export default {
       if (!loop.playing) scene.draw();
     });
     const unsubscribe = settings.subscribe(() => {
-      scene.setEmphasis(emphasis());
+      scene.setEmphasis(emphasis(settings.get()));
       refresh();
     });
     refresh();

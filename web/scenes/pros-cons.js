@@ -6,7 +6,7 @@ import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, button } from '../lib/fields.js';
 import { attachScene, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
-import { fmt, formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } from '../lib/format.js';
+import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { selectField, checkboxField, sci, sciAngle } from '../lib/pros-cons-fields.js';
@@ -21,6 +21,7 @@ export default {
   title: 'Pros and cons',
   summary: 'memory 4 vs 9 vs 16 floats, f32 drift, and why q is hard to read',
   mount(root, { core, settings }) {
+    const { fmt, formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
       title: 'Pros and cons: memory, drift, readability',
       intro: 'The lecture\'s list, measured: the memory of the real types, the drift of many small f32 rotations, and a quaternion beside its meaning. Drag the picture to turn the cube.',
@@ -37,7 +38,7 @@ export default {
       ),
     );
 
-    const { scene, fit } = attachScene(ui, core.ProsConsScene);
+    const { scene, fit } = attachScene(ui, core.ProsConsScene, settings);
 
     const showMessage = (text) => setText(ui.message, text);
 
@@ -268,7 +269,7 @@ export default {
       setText(out.quaternionDrift, on ? `${sci(qDrift)} (renormalized, k = ${k}; ${sci(qRaw)} without)` : `${sci(qDrift)}`);
       setText(out.matrixDrift, on ? `${sci(mDrift)} (Gram-Schmidt, k = ${k}; ${sci(mRaw)} without)` : `${sci(mDrift)}`);
       setText(out.reference, sci(ref));
-      setText(out.angleError, `quaternion ${sciAngle(qAngle)}, matrix ${sciAngle(mAngle)}`);
+      setText(out.angleError, `quaternion ${sciAngle(qAngle, settings.get().angleUnit)}, matrix ${sciAngle(mAngle, settings.get().angleUnit)}`);
       renormalize.set(on === 1);
       steps.set(drift.steps);
       interval.set(drift.interval);
@@ -304,7 +305,7 @@ export default {
     };
     ui.canvas.addEventListener('keydown', onKey);
     const unsubscribe = settings.subscribe(() => {
-      scene.setEmphasis(emphasis());
+      scene.setEmphasis(emphasis(settings.get()));
       refreshUnits();
       refresh();
     });

@@ -2,11 +2,12 @@
 // with the angular speed over t (flat only for slerp) and the lecture's two forms of slerp.
 import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
-import { attachScene, animationLoop, onDrag } from '../lib/canvas.js';
+import { attachScene, animationLoop, onDrag, prefersReducedMotion } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
-import { fmt, formatAngle, formatQuaternion, orderLabel, toUnit, fromUnit } from '../lib/format.js';
+import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
+import { number, numbers, choice, flag } from '../lib/state.js';
 
 const ORBIT_PER_PIXEL = 0.01;
 const TURN_PER_PIXEL = 0.01;
@@ -23,7 +24,7 @@ const METHODS = [
 const DEFAULTS = { start: [0, 0, 1, 30 * DEG], end: [1, 1, 0, 150 * DEG], t: 0.3 };
 
 /** An angle or angular speed in the chosen unit; tiny values in scientific notation. */
-function formatSmallAngle(radians, unit) {
+function formatSmallAngle(radians, unit, formatAngle) {
   const v = unit === 'deg' ? radians / DEG : radians;
   if (v !== 0 && Math.abs(v) < 1e-3) return unit === 'deg' ? `${v.toExponential(3)}°` : `${v.toExponential(3)} rad`;
   return formatAngle(radians, unit);
@@ -36,7 +37,20 @@ export default {
   id: 'slerp',
   title: 'Interpolation: lerp, nlerp, slerp',
   summary: 'Slerp(p0, p1, t) moves at constant speed; lerp and nlerp do not',
+  /** The link parameters (README, "Links"): orientations as axis x,y,z and angle (radians). */
+  params: {
+    start: numbers(4, DEFAULTS.start, { nonzeroFirst: 3 }),
+    end: numbers(4, DEFAULTS.end, { nonzeroFirst: 3 }),
+    t: number(DEFAULTS.t, { min: 0, max: 1 }),
+    shortest: flag(true),
+    follow: choice(METHODS.map(([v]) => v), 'slerp'),
+    traced: choice(['x', 'y', 'z'], 'y'),
+    drag: choice(['orbit', 'start', 'end'], 'orbit'),
+    camera: numbers(2, null, { min: -100, max: 100 }),
+    play: flag(true),
+  },
   mount(root, { core, settings }) {
+    const { fmt, formatAngle, formatQuaternion, orderLabel, toUnit, fromUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
       title: 'Interpolation: lerp, nlerp, slerp',
       intro:
@@ -44,7 +58,7 @@ export default {
       canvasLabel:
         'A unit sphere with the paths that lerp (pink, dashed, squares), nlerp (violet, triangles), slerp (cyan, dots) and slerp in the power form (white rings) trace from q0 to q1, a small cube with its body axes at the current t, and below a plot of the angular speed over t.',
     });
-    const { scene, fit } = attachScene(ui, core.SlerpScene);
+    const { scene, fit } = attachScene(ui, core.SlerpScene, settings);
     scene.setDegrees(settings.get().angleUnit === 'deg');
 
     const showMessage = (text) => setText(ui.message, text);
@@ -251,7 +265,7 @@ export default {
       setText(out.dot, dot < 0 ? `${dotText} (negative *: −q1 is nearer)` : dot > 0 ? `${dotText} (positive: q1 is nearer)` : `${dotText} (zero: q1 and −q1 equally far)`);
       const why = shortestPath ? 'because q0 · q1 < 0' : 'because q0 · q1 > 0';
       setText(out.path, `${shortestPath ? 'shortest' : 'long way'}: p1 = ${flipped ? `−q1 (flipped ${why})` : 'q1'}`);
-      setText(out.omega, `${formatSmallAngle(omega, s.angleUnit)}; rotation swept 2Ω = ${formatSmallAngle(2 * omega, s.angleUnit)}`);
+      setText(out.omega, `${formatSmallAngle(omega, s.angleUnit, formatAngle)}; rotation swept 2Ω = ${formatSmallAngle(2 * omega, s.angleUnit, formatAngle)}`);
       setText(out.order, orderLabel());
       setText(out.lerp, formatQuaternion(q.lerp));
       setText(out.nlerp, formatQuaternion(q.nlerp));
@@ -261,7 +275,7 @@ export default {
       setText(out.difference, `max |component| = ${difference.toExponential(1)}`);
       const speed = (name) => {
         const v = scene.angularSpeed(name);
-        return v === undefined ? 'undefined (|q| ≈ 0: no direction)' : `${formatSmallAngle(v, s.angleUnit)} per unit t`;
+        return v === undefined ? 'undefined (|q| ≈ 0: no direction)' : `${formatSmallAngle(v, s.angleUnit, formatAngle)} per unit t`;
       };
       setText(out.speedSlerp, speed('slerp'));
       setText(out.speedNlerp, speed('nlerp'));
@@ -339,16 +353,64 @@ export default {
       else if (!loop.playing) scene.draw();
     });
     const unsubscribe = settings.subscribe(() => {
-      scene.setEmphasis(emphasis());
+      scene.setEmphasis(emphasis(settings.get()));
       scene.setDegrees(unit() === 'deg');
       showTyped();
       refresh();
     });
     refresh();
 
+    const AXES = ['x', 'y', 'z'];
     return {
       /** One update and draw, for measuring the frame time. */
       frame: () => scene.frame(1 / 60),
+      /** The state for a link (see `params`). */
+      getState: () => ({
+        start: [...typed.start],
+        end: [...typed.end],
+        t: scene.t,
+        shortest: shortest.checked,
+        follow: follow.input.value,
+        traced: AXES[Number(traced.input.value)],
+        drag: dragMode.input.value,
+        camera: Array.from(scene.camera()),
+        play: loop.playing,
+      }),
+      /** Shows a state read from a link; returns messages for the parts the core refused. */
+      setState(state) {
+        const messages = [];
+        const attempt = (what, fn, fallback) => {
+          try {
+            fn();
+          } catch (err) {
+            messages.push(`${what}: ${errorText(err)}; the default is used`);
+            fallback?.();
+          }
+        };
+        loop.pause();
+        for (const which of ['start', 'end']) {
+          typed[which] = [...state[which]];
+          attempt(which, () => apply(which), () => {
+            typed[which] = [...DEFAULTS[which]];
+            apply(which);
+          });
+        }
+        attempt('t', () => scene.setT(state.t));
+        shortest.checked = state.shortest;
+        scene.setShortest(state.shortest);
+        follow.input.value = state.follow;
+        scene.setFollow(state.follow);
+        traced.input.value = String(AXES.indexOf(state.traced));
+        scene.setTraced(AXES.indexOf(state.traced));
+        dragMode.input.value = state.drag;
+        if (state.camera) attempt('camera', () => scene.setCamera(state.camera[0], state.camera[1]));
+        else scene.resetCamera();
+        showTyped();
+        showMessage('');
+        if (state.play && !prefersReducedMotion()) loop.play();
+        refresh();
+        return messages;
+      },
       unmount() {
         loop.destroy();
         stopDrag();
