@@ -24,7 +24,7 @@ pkg: setup
 	@printf 'build: web/pkg/quaternion_playground_bg.wasm is %s bytes, %s gzipped\n' \
 		"$$(wc -c < web/pkg/quaternion_playground_bg.wasm)" "$$(gzip -9c web/pkg/quaternion_playground_bg.wasm | wc -c)"
 
-# A static build of the page in web/dist.
+# The static build: dist/ (the app, embed.html, course.html, quat-playground.js, hashed assets).
 build: pkg
 	@cd web && npx vite build
 
@@ -54,4 +54,4 @@ test-e2e: pkg
 
 clean:
 	cargo clean
-	rm -rf web/pkg web/dist
+	rm -rf web/pkg web/dist dist

@@ -1,0 +1,57 @@
+// A plain static file server that behaves like GitHub Pages for the files of dist/: no
+// server-side code, the right Content-Type (application/wasm for .wasm), and
+// `Access-Control-Allow-Origin: *`, which a frame sandboxed with `allow-scripts` only (origin
+// "null") needs to load its module scripts and .wasm. `cors: false` leaves that header out, as
+// a host without it would. The files are served from a sub-folder (`prefix`), as on a course site.
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+
+const TYPES = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.json': 'application/json',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+};
+
+/**
+ * Serves `dir` under `prefix` (e.g. "/courses/vgp334/playground/") on a free port of `host`.
+ * `extra` maps further paths to `{ type, body }` (a host page of another origin, for tests).
+ * Returns `{ url (of the prefix), origin, close() }`.
+ */
+export async function startStaticServer(dir, { prefix = '/', cors = true, host = '127.0.0.1', extra = {} } = {}) {
+  const root = path.resolve(dir);
+  const server = http.createServer((req, res) => {
+    const url = new URL(req.url, 'http://localhost');
+    const headers = { 'Cache-Control': 'no-store' };
+    if (cors) headers['Access-Control-Allow-Origin'] = '*';
+    if (Object.hasOwn(extra, url.pathname)) {
+      const page = extra[url.pathname];
+      res.writeHead(200, { ...headers, 'Content-Type': page.type ?? 'text/html; charset=utf-8' });
+      res.end(page.body);
+      return;
+    }
+    if (!url.pathname.startsWith(prefix)) {
+      res.writeHead(404, headers);
+      res.end('not found');
+      return;
+    }
+    let rel = decodeURIComponent(url.pathname.slice(prefix.length));
+    if (rel === '' || rel.endsWith('/')) rel += 'index.html';
+    const file = path.resolve(root, rel);
+    if (!file.startsWith(root + path.sep) || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+      res.writeHead(404, headers);
+      res.end('not found');
+      return;
+    }
+    res.writeHead(200, { ...headers, 'Content-Type': TYPES[path.extname(file)] ?? 'application/octet-stream' });
+    fs.createReadStream(file).pipe(res);
+  });
+  await new Promise((resolve) => server.listen(0, host, resolve));
+  const origin = `http://${host}:${server.address().port}`;
+  return { url: `${origin}${prefix}`, origin, close: () => new Promise((resolve) => server.close(resolve)) };
+}

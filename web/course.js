@@ -1,0 +1,42 @@
+// The example course page's own script: it points the iframe at embed.html with this page's
+// origin on the allow-list, and drives it with the playground's postMessage API.
+const frame = document.getElementById('axis-angle-frame');
+const output = document.getElementById('frame-state');
+const src = new URL(frame.dataset.src, location.href);
+src.searchParams.set('origins', location.origin);
+frame.src = src.href;
+
+let nextId = 1;
+const waiting = new Map();
+// The sandboxed frame's origin is "null": check the source window instead of the origin.
+window.addEventListener('message', (event) => {
+  if (event.source !== frame.contentWindow) return;
+  const data = event.data;
+  if (!data || typeof data !== 'object') return;
+  if (data.type === 'quat-playground:ready') document.documentElement.dataset.frameReady = 'true';
+  if (data.type === 'quat-playground:state') {
+    waiting.get(data.id)?.(data);
+    waiting.delete(data.id);
+  }
+});
+
+/** Sends one message to the frame and resolves with its answer. */
+function ask(message) {
+  const id = nextId++;
+  return new Promise((resolve) => {
+    waiting.set(id, resolve);
+    frame.contentWindow.postMessage({ ...message, id }, '*');
+  });
+}
+
+for (const button of document.querySelectorAll('[data-angle]')) {
+  button.addEventListener('click', async () => {
+    const answer = await ask({ type: 'quat-playground:set-state', state: { angle: Number(button.dataset.angle) } });
+    output.textContent = `angle = ${answer.state.angle.toFixed(4)} rad`;
+  });
+}
+document.getElementById('read-state').addEventListener('click', async () => {
+  const answer = await ask({ type: 'quat-playground:get-state' });
+  output.textContent = `angle = ${answer.state.angle.toFixed(4)} rad, axis = (${answer.state.axis.join(', ')})`;
+});
+window.__course = { ask };

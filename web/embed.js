@@ -1,0 +1,75 @@
+// One scene in a frame: embed.html?scene=slerp&v=1&t=0.3&... (README, "Embedding").
+// Works in a frame sandboxed with `allow-scripts` only: its origin is then "null", so this
+// module and the .wasm are cross-origin fetches, which load where the host sends
+// Access-Control-Allow-Origin (GitHub Pages does); localStorage and the clipboard may be
+// refused, and nothing here needs them.
+//
+// Host control (optional): with `origins=https://course.example` in the address (a comma-
+// separated allow-list), the page answers window.postMessage messages from those origins only:
+//   { type: 'quat-playground:set-state', state: { t: 0.5, ... } }  changes the parameters given
+//   { type: 'quat-playground:get-state', id }                      answers with
+//   { type: 'quat-playground:state', id, scene, state, link, messages }
+// and posts { type: 'quat-playground:ready', scene } to them when it has started. Every other
+// message is ignored.
+import init, * as core from './pkg/quaternion_playground.js';
+import { errorText } from './lib/dom.js';
+import { createSettings } from './lib/settings.js';
+import { hostScene } from './lib/host.js';
+import { quote } from './lib/state.js';
+import { parseOrigins, controlMessage, statePairs } from './lib/messages.js';
+import { SCENES } from './scenes/index.js';
+
+const root = document.getElementById('scene-root');
+const status = document.getElementById('app-status');
+
+async function main() {
+  await init();
+  const params = new URLSearchParams(location.search);
+  const messages = [];
+  const id = params.get('scene');
+  let scene = SCENES.find((s) => s.id === id);
+  if (!scene) {
+    messages.push(id === null ? 'no scene was named (scene=...); showing the first one' : `there is no scene ${quote(id)}; showing the first one`);
+    scene = SCENES[0];
+  }
+  const { origins, messages: originMessages } = parseOrigins(params.get('origins'));
+  messages.push(...originMessages);
+  // Each embed has its own settings, not saved (a link says everything).
+  const settings = createSettings({ persist: false });
+  document.title = `${scene.title} · Quaternion Playground`;
+  root.dataset.scene = scene.id;
+  const base = new URL('.', location.href).href;
+  const host = hostScene(root, scene, {
+    core,
+    settings,
+    share: { base },
+    onChange: (link) => {
+      try {
+        history.replaceState(null, '', `?scene=${encodeURIComponent(scene.id)}&${link}${params.has('origins') ? `&origins=${encodeURIComponent(params.get('origins'))}` : ''}`);
+      } catch {
+        // a sandboxed frame (origin "null") may not change its address; the link still copies
+      }
+    },
+  });
+  const shown = host.load(params);
+  if (messages.length) status.textContent = `${messages.join('; ')}.`;
+
+  window.addEventListener('message', (event) => {
+    const reply = controlMessage(event, { origins, scene, host });
+    if (reply) event.source?.postMessage(reply, event.origin);
+  });
+  for (const origin of origins) {
+    try {
+      window.parent.postMessage({ type: 'quat-playground:ready', scene: scene.id }, origin);
+    } catch {
+      // not framed by that origin: the message is dropped
+    }
+  }
+  window.__qp = { scene: scene.id, host, messages: [...messages, ...shown] };
+  document.documentElement.dataset.ready = 'true';
+}
+
+main().catch((err) => {
+  status.textContent = `The WebAssembly core could not start: ${errorText(err)}`;
+  console.error(err);
+});

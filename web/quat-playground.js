@@ -1,0 +1,145 @@
+// The custom element <quat-playground>: one scene of the playground in any page, from one
+// module (README, "Embedding"):
+//
+//   <script type="module" src="https://course.example/playground/quat-playground.js"></script>
+//   <quat-playground scene="slerp" t="0.3" unit="deg"></quat-playground>
+//
+// The attributes are the link parameters of the scene (lib/state.js); changing one at run time
+// changes that part of the scene. Several elements on a page are independent: each has its own
+// shadow root, canvas, scene object in the WASM core and settings; they share only the loaded
+// WASM module. Scripts may also use `element.state` (read) and `element.setState({ t: 0.5 })`.
+import init, * as core from './pkg/quaternion_playground.js';
+import { el, errorText } from './lib/dom.js';
+import { createSettings } from './lib/settings.js';
+import { hostScene, attributePairs } from './lib/host.js';
+import { paramsOf, quote } from './lib/state.js';
+import { statePairs } from './lib/messages.js';
+import { SCENES } from './scenes/index.js';
+
+const STYLE_URL = new URL('./style.css', import.meta.url).href;
+const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
+
+let ready = null;
+/** The WASM core, loaded once for every element of the page. */
+const loadCore = () => (ready ??= init().then(() => core));
+
+/** Every attribute name an element reacts to: the scene and every scene's parameters. */
+const OBSERVED = [...new Set(['scene', 'v', ...SCENES.flatMap((s) => Object.keys(paramsOf(s)))])];
+
+export class QuatPlayground extends HTMLElement {
+  static observedAttributes = OBSERVED;
+
+  #host = null;
+  #scene = null;
+  #root = null;
+  #status = null;
+  #pending = null;
+  #generation = 0;
+
+  constructor() {
+    super();
+    const shadow = this.attachShadow({ mode: 'open' });
+    this.#root = el('main', { class: 'scene-root', part: 'scene' });
+    this.#status = el('p', { class: 'app-status', role: 'alert' });
+    shadow.append(el('link', { rel: 'stylesheet', href: STYLE_URL }), el('div', { class: 'qp-embed' }, this.#root, this.#status));
+  }
+
+  connectedCallback() {
+    this.#mount();
+  }
+
+  disconnectedCallback() {
+    this.#generation += 1;
+    this.#unmount();
+  }
+
+  attributeChangedCallback(name, before, after) {
+    if (!this.isConnected || before === after) return;
+    if (name === 'scene') {
+      this.#mount();
+      return;
+    }
+    // Several attributes set in a row are applied together.
+    this.#pending ??= new Map();
+    this.#pending.set(name, after);
+    queueMicrotask(() => this.#applyPending());
+  }
+
+  /** The scene's state as link parameters' values (a fresh object). */
+  get state() {
+    return this.#host ? this.#host.state() : null;
+  }
+
+  /** The state as link parameters: "v=1&t=0.3&...". */
+  get link() {
+    return this.#host ? this.#host.link() : null;
+  }
+
+  /** Changes the parameters given (`{ t: 0.5, start: [0, 0, 1, 1] }`); returns the messages. */
+  setState(state) {
+    const pairs = statePairs(state);
+    if (!this.#host) return ['the scene has not started yet'];
+    if (!pairs) return this.#show(['setState needs an object of parameters']);
+    return this.#host.update(pairs);
+  }
+
+  #show(messages) {
+    this.#status.textContent = messages.length ? `${messages.join('; ')}.` : '';
+    return messages;
+  }
+
+  #applyPending() {
+    const pending = this.#pending;
+    this.#pending = null;
+    if (!pending || !this.#host) return;
+    const pairs = [...pending].filter(([, v]) => v !== null);
+    if (pairs.length) this.#host.update(pairs);
+  }
+
+  async #mount() {
+    const generation = ++this.#generation;
+    this.#unmount();
+    let coreModule;
+    try {
+      coreModule = await loadCore();
+    } catch (err) {
+      this.#show([`The WebAssembly core could not start: ${errorText(err)}`]);
+      console.error(err);
+      return;
+    }
+    if (generation !== this.#generation || !this.isConnected) return;
+    const id = this.getAttribute('scene');
+    const messages = [];
+    let scene = SCENES.find((s) => s.id === id);
+    if (!scene) {
+      messages.push(id === null ? 'no scene was named (scene="..."); showing the first one' : `there is no scene ${quote(id)}; showing the first one`);
+      scene = SCENES[0];
+    }
+    this.#scene = scene;
+    this.#root.dataset.scene = scene.id;
+    try {
+      this.#host = hostScene(this.#root, scene, { core: coreModule, settings: createSettings({ persist: false }), share: { base: BASE } });
+      this.#host.load(attributePairs(this).filter(([n]) => n !== 'class' && n !== 'id' && n !== 'style' && n !== 'hidden' && !n.startsWith('aria-') && !n.startsWith('data-')));
+    } catch (err) {
+      messages.push(`This scene could not start: ${errorText(err)}`);
+      console.error(err);
+    }
+    this.#show(messages);
+    this.dataset.ready = 'true';
+    this.dispatchEvent(new CustomEvent('quat-playground-ready', { detail: { scene: scene.id } }));
+  }
+
+  #unmount() {
+    if (!this.#host) return;
+    try {
+      this.#host.unmount();
+    } catch (err) {
+      console.error(err);
+    }
+    this.#host = null;
+    this.#root.replaceChildren();
+    delete this.dataset.ready;
+  }
+}
+
+if (!customElements.get('quat-playground')) customElements.define('quat-playground', QuatPlayground);
