@@ -27,6 +27,9 @@ pkg: setup
 # The static build: dist/ (the app, embed.html, course.html, quat-playground.js, hashed assets).
 build: pkg
 	@cd web && npx vite build
+	@printf 'build: dist/ is %s bytes in %s files, %s bytes gzipped (gzip -9, file by file)\n' \
+		"$$(find dist -type f -exec cat {} + | wc -c)" "$$(find dist -type f | wc -l)" \
+		"$$(find dist -type f -exec sh -c 'gzip -9c "$$1" | wc -c' _ {} \; | awk '{s += $$1} END {print s}')"
 
 serve: pkg
 	@echo "serve: the page is at http://$(HOST):$(PORT)/ (Ctrl-C stops the server)"

@@ -38,6 +38,8 @@ count_cargo native
 run chromium wasm-pack test --headless --chrome
 count_cargo chromium
 run package make --no-print-directory pkg
+# The static build that tests/e2e/embed.test.mjs serves from a sub-folder, as a course site would.
+run build make --no-print-directory build
 run js node --test tests/js/
 count_node js
 run page node --test tests/e2e/
@@ -48,7 +50,7 @@ printf '%-10s %8s %8s  %s\n' target passed failed "what"
 printf '%-10s %8s %8s  %s\n' native "${passed[native]}" "${failed[native]}" "cargo test: the algebra suite (tests/*.rs), natively"
 printf '%-10s %8s %8s  %s\n' chromium "${passed[chromium]}" "${failed[chromium]}" "wasm-pack test --headless --chrome: the same suite in Chromium, plus canvas pixel tests"
 printf '%-10s %8s %8s  %s\n' js "${passed[js]}" "${failed[js]}" "node --test tests/js: the JS API and the shared worked examples"
-printf '%-10s %8s %8s  %s\n' page "${passed[page]}" "${failed[page]}" "node --test tests/e2e: every scene of the playground in headless Chromium"
+printf '%-10s %8s %8s  %s\n' page "${passed[page]}" "${failed[page]}" "node --test tests/e2e: every scene, links, embedding (dist/ from a sub-folder), bad input, axe-core"
 total_passed=$(( passed[native] + passed[chromium] + passed[js] + passed[page] ))
 total_failed=$(( failed[native] + failed[chromium] + failed[js] + failed[page] ))
 if [ ${#failed_stages[@]} -gt 0 ]; then

@@ -5,7 +5,7 @@
 // outside a control).
 import init, * as core from './pkg/quaternion_playground.js';
 import { el, errorText } from './lib/dom.js';
-import { quote } from './lib/state.js';
+import { quote, describeParams } from './lib/state.js';
 import { createSettings } from './lib/settings.js';
 import { hostScene } from './lib/host.js';
 import { SCENES } from './scenes/index.js';
@@ -136,6 +136,8 @@ async function main() {
       return current?.host ?? null;
     },
     memoryBytes: () => wasm.memory.buffer.byteLength,
+    /** The link parameters of scene `id`, as plain data. */
+    describe: (id) => describeParams(SCENES.find((s) => s.id === id)),
   };
   document.documentElement.dataset.ready = 'true';
 }

@@ -207,15 +207,10 @@ describe('scene 1: complex numbers', () => {
       assert.equal(await readout(page, 'z1 z2'), fc(-3, 1));
       assert.equal(await page.isChecked('[data-field="show-sum"]'), true);
       // Degrees, as chosen in the Conventions scene: theta1 = atan2(1, 2) = 26.57 degrees.
-      await page.evaluate(async () => {
-        const { settings } = await import('/lib/settings.js');
-        settings.set({ angleUnit: 'deg' });
-      });
+      // (The link parameter unit=deg sets it for this scene, as the Conventions scene would.)
+      await page.evaluate(() => window.__qp.host.update([['unit', 'deg']]));
       assert.match(await readout(page, 'polar z1'), /θ1 = 26\.57°/);
-      await page.evaluate(async () => {
-        const { settings } = await import('/lib/settings.js');
-        settings.reset();
-      });
+      await page.evaluate(() => window.__qp.host.update([['unit', 'rad']]));
       await screenshot(page, 'complex');
       await assertNoProblems(page, problems, 'presets');
     } finally {

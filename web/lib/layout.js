@@ -11,7 +11,7 @@ import { el } from './dom.js';
 export function sceneLayout(root, { title, intro, canvasLabel }) {
   const canvas = el('canvas', { class: 'scene-canvas', tabindex: '0', role: 'img', 'aria-label': canvasLabel });
   const canvasBox = el('div', { class: 'canvas-box' }, canvas);
-  const formula = el('div', { class: 'formula', 'aria-label': 'Formula with the current numbers' });
+  const formula = el('div', { class: 'formula', role: 'group', 'aria-label': 'Formula with the current numbers' });
   const controls = el('form', { class: 'controls', novalidate: true, onsubmit: (e) => e.preventDefault() });
   const presets = el('div', { class: 'presets', role: 'group', 'aria-label': 'Presets' });
   const message = el('p', { class: 'message', role: 'status' });

@@ -42,8 +42,12 @@ function parseNumber(text, name) {
  */
 export function number(fallback, { min = -Infinity, max = Infinity, integer = false, label } = {}) {
   return {
+    kind: 'number',
     fallback,
     label,
+    min,
+    max,
+    integer,
     read(text, name) {
       const { value, error } = parseNumber(text, name);
       if (error) return { error };
@@ -65,8 +69,13 @@ export function number(fallback, { min = -Infinity, max = Infinity, integer = fa
  */
 export function numbers(n, fallback, { min = -1e6, max = 1e6, nonzero = false, nonzeroFirst, label } = {}) {
   return {
+    kind: 'numbers',
+    n,
     fallback,
     label,
+    min,
+    max,
+    nonzero: nonzero || !!nonzeroFirst,
     read(text, name) {
       const parts = text.split(',');
       if (parts.length !== n) return { error: `${name}: expected ${n} numbers separated by commas, got ${parts.length}` };
@@ -91,6 +100,7 @@ export function numbers(n, fallback, { min = -1e6, max = 1e6, nonzero = false, n
 /** One of a few words. Example: `choice(['wxyz', 'xyzw'], 'wxyz')`. */
 export function choice(values, fallback, { label } = {}) {
   return {
+    kind: 'choice',
     fallback,
     label,
     values,
@@ -107,6 +117,7 @@ export function choice(values, fallback, { label } = {}) {
 /** On or off: `1`/`0` (also `true`/`false`). */
 export function flag(fallback, { label } = {}) {
   return {
+    kind: 'flag',
     fallback,
     label,
     read(text, name) {
@@ -228,4 +239,18 @@ export function settingsOf(state) {
 /** The settings in a state's link names. */
 export function settingsState(s) {
   return { order: s.order, unit: s.angleUnit, digits: s.digits };
+}
+
+/** A scene's parameters as plain data (for the README's table and the tests). */
+export function describeParams(scene) {
+  return Object.entries(paramsOf(scene)).map(([name, spec]) => ({
+    name,
+    kind: spec.kind,
+    fallback: spec.fallback,
+    ...(spec.n !== undefined ? { n: spec.n } : {}),
+    ...(spec.min !== undefined ? { min: spec.min, max: spec.max } : {}),
+    ...(spec.values ? { values: [...spec.values] } : {}),
+    ...(spec.integer ? { integer: true } : {}),
+    ...(spec.nonzero ? { nonzero: true } : {}),
+  }));
 }

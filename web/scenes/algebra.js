@@ -10,10 +10,16 @@ import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber, texMatrix } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { componentNames, componentOrder, digitsFor, minusSign, texQuaternion } from '../lib/algebra-tex.js';
+import { numbers } from '../lib/state.js';
 
 const NAMES = ['w', 'x', 'y', 'z'];
 const BASIS = ['1', 'i', 'j', 'k'];
 const SLIDER = { min: -3, max: 3, step: 0.1 };
+
+/** What Reset shows (the Rust default). */
+const DEFAULTS = { p: [1, 1, 2, 0], q: [2, 0, 1, 1] };
+/** Any finite component is accepted by the link; the core refuses a product that overflows. */
+const ANY_FINITE = { min: -Number.MAX_VALUE, max: Number.MAX_VALUE };
 
 const PRESETS = [
   ['ij', 'ij = k'],
@@ -29,6 +35,11 @@ export default {
   id: 'algebra',
   title: 'Quaternion algebra',
   summary: 'p + q, pq \u2260 qp, the matrix P, conjugate, norm and inverse',
+  /** The link parameters (README, "Links"): p and q as w,x,y,z (either may be 0). */
+  params: {
+    p: numbers(4, DEFAULTS.p, ANY_FINITE),
+    q: numbers(4, DEFAULTS.q, ANY_FINITE),
+  },
   mount(root, { core, settings }) {
     const { fmt, formatQuaternion, formatVector, orderLabel } = createFormat(settings);
     const ui = sceneLayout(root, {
@@ -188,11 +199,11 @@ export default {
       basisText,
     );
 
-    const inverseFormula = el('div', { class: 'alg-formula', 'aria-label': 'Conjugate, norm and inverse of q with the current numbers' });
+    const inverseFormula = el('div', { class: 'alg-formula', role: 'group', 'aria-label': 'Conjugate, norm and inverse of q with the current numbers' });
     const inverseNote = el('p', { class: 'alg-note', role: 'status', dataset: { readout: 'inverse message' } });
     const inversePanel = el('section', { class: 'alg-panel', 'aria-label': 'Conjugate, norm and inverse of q' }, el('h3', {}, 'Conjugate, norm and inverse of q'), inverseFormula, inverseNote);
 
-    const realFormula = el('div', { class: 'alg-formula', 'aria-label': 'Real numbers and vectors as quaternions with the current numbers' });
+    const realFormula = el('div', { class: 'alg-formula', role: 'group', 'aria-label': 'Real numbers and vectors as quaternions with the current numbers' });
     const realPanel = el(
       'section',
       { class: 'alg-panel alg-wide', 'aria-label': 'Real numbers and vectors as quaternions' },
@@ -343,6 +354,33 @@ export default {
     return {
       /** One draw of the chart, for measuring the frame time (the scene has no animation). */
       frame: () => scene.frame(),
+      /** The state for a link (see `params`): the numbers exactly as the core holds them. */
+      getState: () => ({ p: Array.from(scene.p()), q: Array.from(scene.q()) }),
+      /** Shows a state read from a link; returns messages for the parts the core refused. */
+      setState(state) {
+        const messages = [];
+        scene.reset(); // the defaults first, so that the same state always gives the same result
+        for (const [which, set] of [
+          ['p', (v) => scene.setP(v[0], v[1], v[2], v[3])],
+          ['q', (v) => scene.setQ(v[0], v[1], v[2], v[3])],
+        ]) {
+          try {
+            set(state[which]);
+          } catch (err) {
+            messages.push(`${which}: ${errorText(err)}; the default is used`);
+            set(DEFAULTS[which]);
+          }
+        }
+        afterStateChange(); // fields and sliders show p and q, messages cleared, redrawn
+        // The fields show a link's values with all their digits (presets are short anyway).
+        for (const [which, values] of [
+          ['p', scene.p()],
+          ['q', scene.q()],
+        ]) {
+          editors[which].rows.forEach((row, i) => row.field.set(values[i], 12));
+        }
+        return messages;
+      },
       unmount() {
         unsubscribe();
         fit.destroy();

@@ -5,23 +5,38 @@
 // orbits the camera. All the numbers come from the WASM core (AxisAngleScene).
 import { el, errorText, setText, isFocused } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
-import { attachScene, animationLoop, onDrag } from '../lib/canvas.js';
+import { attachScene, animationLoop, onDrag, prefersReducedMotion } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber, texMatrix } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { texAngle, texScientific, rowsOf, scientific } from '../lib/axis-angle-tex.js';
+import { number, numbers, flag } from '../lib/state.js';
 
 const ORBIT_PER_PIXEL = 0.01;
 const TAU = 2 * Math.PI;
 const DEFAULT_AXIS = [1, 1, 0];
 const DEFAULT_POINT = [1, 0, 0];
 const READOUT_INTERVAL_MS = 250;
+/** Any finite value is accepted by the link; the core refuses what it cannot use. */
+const ANY_FINITE = { min: -Number.MAX_VALUE, max: Number.MAX_VALUE };
 
 export default {
   id: 'axis-angle',
   title: 'Axis-angle rotation',
   summary: 'q = (cos θ/2, v sin θ/2) turns a cube about an axis',
+  /**
+   * The link parameters (README, "Links"): the axis as typed (any nonzero length), the angle θ
+   * in radians as given (the scene keeps it mod 4π, the same quaternion), the point p, the
+   * camera [yaw, pitch] (null: the starting camera) and whether the angle plays.
+   */
+  params: {
+    axis: numbers(3, DEFAULT_AXIS, { ...ANY_FINITE, nonzero: true }),
+    angle: number(0, ANY_FINITE),
+    point: numbers(3, DEFAULT_POINT, ANY_FINITE),
+    camera: numbers(2, null, { min: -100, max: 100 }),
+    play: flag(true),
+  },
   mount(root, { core, settings }) {
     const { formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
@@ -35,9 +50,9 @@ export default {
     root.classList.add('aa-scene');
 
     // The two matrices side by side, under the picture (where there is room for them).
-    const matrixM = el('div', { class: 'aa-matrix', 'aria-label': 'The axis-angle matrix M(v, θ)' });
-    const matrixR = el('div', { class: 'aa-matrix', 'aria-label': 'The quaternion rotation matrix R_q' });
-    const matrixDiff = el('div', { class: 'aa-matrix-diff', 'aria-label': 'The largest difference between them' });
+    const matrixM = el('div', { class: 'aa-matrix', role: 'group', 'aria-label': 'The axis-angle matrix M(v, θ)' });
+    const matrixR = el('div', { class: 'aa-matrix', role: 'group', 'aria-label': 'The quaternion rotation matrix R_q' });
+    const matrixDiff = el('div', { class: 'aa-matrix-diff', role: 'group', 'aria-label': 'The largest difference between them' });
     const matrices = el('div', { class: 'formula aa-matrices', role: 'group', 'aria-label': 'The axis-angle matrix and R_q side by side' }, matrixM, matrixR, matrixDiff);
     ui.canvasBox.after(matrices);
 
@@ -76,9 +91,23 @@ export default {
     const showAxisInFields = () => {
       const a = scene.axis();
       a.forEach((v, i) => {
-        typedAxis[i] = Number(v.toFixed(4));
+        typedAxis[i] = v; // exact, for the link (the field shows 4 decimals)
         fields.axis[i].set(v);
       });
+    };
+
+    // The angle and the camera as last given (typed, or from a link): the scene keeps θ mod 4π
+    // and the yaw mod 2π, but while it still holds what it made of them, the link says what was
+    // given (the same picture), so that a link comes back as it was written.
+    let angleGiven = null;
+    let cameraGiven = null;
+    const noteAngle = (given) => {
+      angleGiven = { given, stored: scene.angle };
+    };
+    const currentAngle = () => (angleGiven && scene.angle === angleGiven.stored ? angleGiven.given : scene.angle);
+    const currentCamera = () => {
+      const c = Array.from(scene.camera());
+      return cameraGiven && c[0] === cameraGiven.stored[0] && c[1] === cameraGiven.stored[1] ? [...cameraGiven.given] : c;
     };
 
     // ---- the angle θ: a slider over one turn and a field in the chosen unit ----
@@ -93,6 +122,7 @@ export default {
       onValue: (v) => {
         loop.pause();
         scene.setAngle(v);
+        noteAngle(v);
         showAngleInField();
         showMessage('');
         refresh();
@@ -106,6 +136,7 @@ export default {
       onValue: (v) => {
         loop.pause();
         scene.setAngle(fromUnit(v));
+        noteAngle(fromUnit(v));
         angleSlider.set(scene.turnAngle);
         showMessage('');
         refresh();
@@ -113,7 +144,7 @@ export default {
     });
     const angleUnit = angleField.element.querySelector('.unit');
     const showAngleInField = () => {
-      if (!isFocused(angleField.input)) angleField.set(toUnit(scene.angle), 4);
+      if (!isFocused(angleField.input)) angleField.set(toUnit(currentAngle()), 4);
     };
     const showAngle = () => {
       showAngleInField();
@@ -125,6 +156,8 @@ export default {
       'Reset',
       () => {
         scene.reset();
+        angleGiven = null;
+        cameraGiven = null;
         showAngle();
         showMessage('');
         refresh();
@@ -302,7 +335,7 @@ export default {
     const unsubscribe = settings.subscribe((s) => {
       scene.setEmphasis(emphasis(s));
       setText(angleUnit, ` (${s.angleUnit})`);
-      angleField.set(toUnit(scene.angle), 4);
+      angleField.set(toUnit(currentAngle()), 4);
       angleSlider.set(scene.turnAngle);
       refresh();
     });
@@ -313,6 +346,58 @@ export default {
       frame: () => scene.frame(1 / 60),
       /** For the tests: the sphere gizmo on the canvas, [centerX, centerY, radius] in CSS px. */
       gizmo: () => Array.from(scene.gizmo()),
+      /** The state for a link (see `params`): the typed axis and point, exact numbers. */
+      getState: () => ({
+        axis: [...typedAxis],
+        angle: currentAngle(),
+        point: [...typedPoint],
+        camera: currentCamera(),
+        play: loop.playing,
+      }),
+      /** Shows a state read from a link; returns messages for the parts the core refused. */
+      setState(state) {
+        const messages = [];
+        const attempt = (what, fn, fallback) => {
+          try {
+            fn();
+          } catch (err) {
+            messages.push(`${what}: ${errorText(err)}; the default is used`);
+            fallback?.();
+          }
+        };
+        loop.pause();
+        scene.reset(); // angle 0 and the starting camera
+        angleGiven = null;
+        cameraGiven = null;
+        for (const [what, typed, fallback, set] of [
+          ['axis', typedAxis, DEFAULT_AXIS, (v) => scene.setAxis(v[0], v[1], v[2])],
+          ['point', typedPoint, DEFAULT_POINT, (v) => scene.setPoint(v[0], v[1], v[2])],
+        ]) {
+          typed.splice(0, 3, ...state[what]);
+          attempt(what, () => set(typed), () => {
+            typed.splice(0, 3, ...fallback);
+            set(typed);
+          });
+          fields[what].forEach((f, i) => f.set(typed[i], 12));
+        }
+        attempt('angle', () => {
+          scene.setAngle(state.angle);
+          noteAngle(state.angle);
+        });
+        if (state.camera) {
+          attempt('camera', () => {
+            scene.setCamera(state.camera[0], state.camera[1]);
+            cameraGiven = { given: [...state.camera], stored: Array.from(scene.camera()) };
+          });
+        }
+        angleField.set(toUnit(currentAngle()), 12);
+        angleField.error('');
+        angleSlider.set(scene.turnAngle);
+        showMessage('');
+        if (state.play && !prefersReducedMotion()) loop.play();
+        refresh();
+        return messages;
+      },
       unmount() {
         loop.destroy();
         stopDrag();

@@ -9,6 +9,7 @@ import { createFormat } from '../lib/format.js';
 import { renderFormula } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { formatPair, texComplex, texParenComplex, texShort, texTerm } from '../lib/complex-format.js';
+import { number, numbers, choice, flag } from '../lib/state.js';
 
 /** The results that can be shown or hidden, in the lecture's order (names as in setShown). */
 const RESULTS = [
@@ -32,10 +33,36 @@ const superscript = (n) => String(n).replace(/\d/g, (d) => SUPERSCRIPT[d]);
 
 const KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
 
+/** What Reset shows (the Rust default): z1 = 2 + i, z2 = -1 + i, every result shown, z1 selected. */
+const DEFAULTS = { z1: [2, 1], z2: [-1, 1] };
+/** Any finite part is accepted by the link; the core refuses what overflows (|z1|^2 > 1e308). */
+const ANY_FINITE = { min: -Number.MAX_VALUE, max: Number.MAX_VALUE };
+/** Most presses of "Multiply z1 by i" a link replays. */
+const MAX_TURNS = 10000;
+
+/** `z (-i)^turns`: the point that `turns` quarter turns take to z (exact: swaps and signs). */
+function turnBack([re, im], turns) {
+  let z = [re, im];
+  for (let k = 0; k < turns % 4; k += 1) z = [z[1], -z[0]];
+  return z;
+}
+
 export default {
   id: 'complex',
   title: 'Complex numbers',
   summary: 'z = a + bi is a 2D vector; multiplying turns it',
+  /**
+   * The link parameters (README, "Links"): z1 and z2 as re,im (z1 as shown, after its turns);
+   * `turns`, how often "Multiply z1 by i" was pressed since z1 was last set (the readout's i^n);
+   * the point the arrow keys move; whether each result is drawn.
+   */
+  params: {
+    z1: numbers(2, DEFAULTS.z1, ANY_FINITE),
+    z2: numbers(2, DEFAULTS.z2, ANY_FINITE),
+    turns: number(0, { min: 0, max: MAX_TURNS, integer: true }),
+    selected: choice(['z1', 'z2'], 'z1'),
+    ...Object.fromEntries(RESULTS.map(({ name }) => [name, flag(true)])),
+  },
   mount(root, { core, settings }) {
     const { fmt, formatAngle, formatComplex, toUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
@@ -352,6 +379,60 @@ export default {
     return {
       /** One draw of the current state, for measuring the frame time (allocates nothing kept). */
       frame: () => scene.draw(),
+      /** The state for a link (see `params`): the numbers exactly as the core holds them. */
+      getState() {
+        const r = scene.readouts();
+        return {
+          z1: Array.from(r.z1),
+          z2: Array.from(r.z2),
+          turns: r.turns,
+          selected: `z${r.selected}`,
+          ...Object.fromEntries(RESULTS.map(({ name }) => [name, Boolean(r.shown[name])])),
+        };
+      },
+      /** Shows a state read from a link; returns messages for the parts the core refused. */
+      setState(state) {
+        const messages = [];
+        const attempt = (what, fn, fallback) => {
+          try {
+            fn();
+          } catch (err) {
+            messages.push(`${what}: ${errorText(err)}; the default is used`);
+            fallback?.();
+          }
+        };
+        if (pending) cancelAnimationFrame(pending);
+        pending = 0;
+        dragging = 0;
+        scene.reset(); // the defaults, so that the same state always gives the same result
+        for (const { name } of RESULTS) scene.setShown(name, state[name]);
+        // z1 before its turns, then the turns replayed (each one exact: a swap and a sign).
+        const before = turnBack(state.z1, state.turns);
+        let z1Good = true;
+        attempt(
+          'z1',
+          () => scene.setZ1(before[0], before[1]),
+          () => {
+            z1Good = false;
+            scene.setZ1(DEFAULTS.z1[0], DEFAULTS.z1[1]);
+          },
+        );
+        attempt('z2', () => scene.setZ2(state.z2[0], state.z2[1]), () => scene.setZ2(DEFAULTS.z2[0], DEFAULTS.z2[1]));
+        if (z1Good) {
+          attempt(
+            'turns',
+            () => {
+              for (let k = 0; k < state.turns; k += 1) scene.multiplyZ1ByI();
+            },
+            () => scene.setZ1(before[0], before[1]),
+          );
+        }
+        scene.select(state.selected === 'z2' ? 2 : 1);
+        for (const field of Object.values(fields)) field.error('');
+        showMessage('');
+        refresh();
+        return messages;
+      },
       unmount() {
         if (pending) cancelAnimationFrame(pending);
         stopDrag();

@@ -10,9 +10,12 @@ import { createFormat } from '../lib/format.js';
 import { renderFormula, texMatrix, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { choiceGroup } from '../lib/conventions-choice.js';
+import { number, numbers } from '../lib/state.js';
 
 const ORBIT_PER_PIXEL = 0.01;
-const DEFAULT = { axis: [1, 2, 2], angle: Math.PI / 3, vector: [1, 0, 0] };
+/** Reset's state (the core's default). The angle is π/3 correctly rounded (Rust's FRAC_PI_3),
+ * one ulp above `Math.PI / 3`. */
+const DEFAULT = { axis: [1, 2, 2], angle: 1.0471975511965979, vector: [1, 0, 0] };
 const ORDERS = {
   wxyz: { label: '(w, x, y, z)', hint: 'the lecture: real part first' },
   xyzw: { label: '(x, y, z, w)', hint: 'glam, three.js, Unity: real part last' },
@@ -29,6 +32,17 @@ export default {
   id: 'conventions',
   title: 'Conventions',
   summary: 'wxyz or xyzw, radians or degrees, R_q or its transpose, right-handed',
+  /**
+   * The link parameters (README, "Links"): the axis as typed (any nonzero length), the angle in
+   * radians, the vector v and the camera. This scene's own choices (component order, angle
+   * unit, decimals) are the shared settings, which every scene's link carries already.
+   */
+  params: {
+    axis: numbers(3, DEFAULT.axis, { nonzero: true }),
+    angle: number(DEFAULT.angle),
+    vector: numbers(3, DEFAULT.vector),
+    camera: numbers(2, null, { min: -100, max: 100 }),
+  },
   mount(root, { core, settings }) {
     const { formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
@@ -310,6 +324,54 @@ export default {
     return {
       /** One draw of the picture, for measuring the frame time (the scene does not animate). */
       frame: () => scene.draw(),
+      /** The state for a link (see `params`): the typed axis and vector, the angle as set. */
+      getState: () => ({
+        axis: [...axis],
+        angle: scene.angle,
+        vector: [...vec],
+        camera: Array.from(scene.camera()),
+      }),
+      /** Shows a state read from a link; returns messages for the parts the core refused. */
+      setState(state) {
+        const messages = [];
+        const attempt = (what, fn, fallback) => {
+          try {
+            fn();
+          } catch (err) {
+            messages.push(`${what}: ${errorText(err)}; the default is used`);
+            fallback();
+          }
+        };
+        axis.splice(0, 3, ...state.axis);
+        attempt(
+          'axis',
+          () => scene.setAxis(axis[0], axis[1], axis[2]),
+          () => {
+            axis.splice(0, 3, ...DEFAULT.axis);
+            scene.setAxis(axis[0], axis[1], axis[2]);
+          },
+        );
+        attempt(
+          'angle',
+          () => scene.setAngle(state.angle),
+          () => scene.setAngle(DEFAULT.angle),
+        );
+        vec.splice(0, 3, ...state.vector);
+        attempt(
+          'vector',
+          () => scene.setVector(vec[0], vec[1], vec[2]),
+          () => {
+            vec.splice(0, 3, ...DEFAULT.vector);
+            scene.setVector(vec[0], vec[1], vec[2]);
+          },
+        );
+        if (state.camera) attempt('camera', () => scene.setCamera(state.camera[0], state.camera[1]), () => scene.resetCamera());
+        else scene.resetCamera();
+        showState();
+        showMessage('');
+        refresh();
+        return messages;
+      },
       unmount() {
         stopDrag();
         unsubscribe();

@@ -4,20 +4,48 @@
 // Euler-angle interpolation beside slerp. All arithmetic comes from the WASM core.
 import { el, errorText, setText, isFocused } from '../lib/dom.js';
 import { numberField, slider, button } from '../lib/fields.js';
-import { attachScene, animationLoop, onDrag } from '../lib/canvas.js';
+import { attachScene, animationLoop, onDrag, prefersReducedMotion } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
+import { number, numbers, choice, flag } from '../lib/state.js';
 import { ORDER_GROUPS, ANGLE_NAMES, AXIS_NAMES, RING_NAMES, LOCK_MESSAGE, degrees, radians, texAngle, texTuple, describeOrder } from '../lib/gimbal-format.js';
 
 const ORBIT_PER_PIXEL = 0.01;
 const TURN = radians(10);
 
+/** Reset's state (the core's default): order YXZ, the pose (30°, 25°, 15°), the interpolation
+ * from (−90°, 80°, 90°) to (90°, 80°, −90°) at t = 0, not shown on the rings. */
+const DEFAULTS = Object.freeze({
+  euler: 'YXZ',
+  angles: [30, 25, 15].map(radians),
+  start: [-90, 80, 90].map(radians),
+  end: [90, 80, -90].map(radians),
+  t: 0,
+});
+
 export default {
   id: 'gimbal',
   title: 'Gimbal lock',
   summary: 'Euler angles lose a degree of freedom at ±90°; quaternions do not',
+  /**
+   * The link parameters (README, "Links"), angles in radians as typed (the core wraps them into
+   * (−π, π], the same pose). `euler` is the Euler order (`order` is the component-order setting).
+   * `interpolate`: the rings show the Euler-angle interpolation at t, so the pose `angles` is
+   * start + t (end − start), computed by the core, and the `angles` given are not used
+   * (playing implies it).
+   */
+  params: {
+    euler: choice(ORDER_GROUPS.flatMap(([, names]) => names), DEFAULTS.euler),
+    angles: numbers(3, DEFAULTS.angles),
+    start: numbers(3, DEFAULTS.start),
+    end: numbers(3, DEFAULTS.end),
+    t: number(DEFAULTS.t, { min: 0, max: 1 }),
+    interpolate: flag(false),
+    camera: numbers(2, null, { min: -100, max: 100 }),
+    play: flag(false),
+  },
   mount(root, { core, settings }) {
     const { fmt, formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
@@ -54,10 +82,27 @@ export default {
     });
 
     // ---- the three angles: a slider (whole degrees) and a typed field (the settings' unit)
+    // The triples as last typed (a field, a link), while the core still holds what they gave:
+    // the core wraps angles into (−π, π] (and `rem_euclid` moves a negative one by an ulp), so
+    // a link keeps the typed numbers, which give the same pose again.
+    const typed = { angles: null, start: null, end: null };
+    const held = (which) => Array.from(which === 'angles' ? scene.angles() : which === 'start' ? scene.start() : scene.end());
+    const remember = (which, values) => {
+      typed[which] = { given: [...values], held: held(which) };
+    };
+    const sameNumbers = (a, b) => a.length === b.length && a.every((v, i) => Object.is(v, b[i]));
+    /** The triple `which` for a link: as typed if the core still holds what it gave. */
+    const shown = (which) => {
+      const now = held(which);
+      const t = typed[which];
+      return t && sameNumbers(t.held, now) ? [...t.given] : now;
+    };
+
     const setAngle = (index, value) => {
-      const angles = Array.from(scene.angles());
+      const angles = shown('angles');
       angles[index] = value;
       scene.setAngles(angles[0], angles[1], angles[2]); // throws on bad input; the pose stays
+      remember('angles', angles);
       showMessage('');
       stopPlaying();
       refresh();
@@ -293,6 +338,52 @@ export default {
     return {
       /** One update and draw, for measuring the frame time. */
       frame: () => scene.frame(1 / 60),
+      /** The state for a link (see `params`). */
+      getState: () => ({
+        euler: scene.order,
+        angles: shown('angles'),
+        start: shown('start'),
+        end: shown('end'),
+        t: scene.t,
+        interpolate: scene.interpolating,
+        camera: Array.from(scene.camera()),
+        play: loop.playing,
+      }),
+      /** Shows a state read from a link; returns messages for the parts the core refused. */
+      setState(state) {
+        const messages = [];
+        const attempt = (what, fn, fallback) => {
+          try {
+            fn();
+          } catch (err) {
+            messages.push(`${what}: ${errorText(err)}; the default is used`);
+            fallback();
+          }
+        };
+        stopPlaying();
+        // The order first: changing it re-expresses the pose, start and end, set next.
+        attempt('euler', () => scene.setOrder(state.euler), () => scene.setOrder(DEFAULTS.euler));
+        const setTriple = (which, v) => {
+          if (which === 'start') scene.setStart(v[0], v[1], v[2]);
+          else if (which === 'end') scene.setEnd(v[0], v[1], v[2]);
+          else scene.setAngles(v[0], v[1], v[2]);
+          remember(which, v);
+        };
+        for (const which of ['start', 'end']) {
+          attempt(which, () => setTriple(which, state[which]), () => setTriple(which, DEFAULTS[which]));
+        }
+        // setT puts the rings at the interpolation; setAngles then sets the pose and stops
+        // showing it, keeping t.
+        attempt('t', () => scene.setT(state.t), () => scene.setT(DEFAULTS.t));
+        if (!state.interpolate) attempt('angles', () => setTriple('angles', state.angles), () => setTriple('angles', DEFAULTS.angles));
+        if (state.camera) attempt('camera', () => scene.setCamera(state.camera[0], state.camera[1]), () => scene.resetCamera());
+        else scene.resetCamera();
+        for (const c of angleControls) c.field.error('');
+        showMessage('');
+        if (state.play && !prefersReducedMotion()) loop.play();
+        refresh();
+        return messages;
+      },
       unmount() {
         loop.destroy();
         stopDrag();

@@ -9,17 +9,40 @@ import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
+import { number, numbers, choice, flag } from '../lib/state.js';
 import { selectField, checkboxField, sci, sciAngle } from '../lib/pros-cons-fields.js';
 
 const ORBIT_PER_PIXEL = 0.01;
 const DEFAULT_DRIFT = Object.freeze({ steps: 100000, stepAngle: 0.01, axis: [1, 2, 3], interval: 1 });
 const H = Math.SQRT1_2;
 const FIRST_Q = [H, H, 0, 0];
+/** N and k as the selects offer them. */
+const STEP_CHOICES = [1000, 10000, 100000, 1000000];
+const INTERVAL_CHOICES = [1, 10, 100, 1000];
+/** The largest seed of "Random q" (the core takes a u32). */
+const MAX_SEED = 4294967295;
+const sameNumbers = (a, b) => a.length === b.length && a.every((v, i) => Object.is(v, b[i]));
 
 export default {
   id: 'pros-cons',
   title: 'Pros and cons',
   summary: 'memory 4 vs 9 vs 16 floats, f32 drift, and why q is hard to read',
+  /**
+   * The link parameters (README, "Links"): the drift experiment (N and k as the selects offer
+   * them, the step angle in radians, the axis as typed), whether the renormalized curves are
+   * shown, the quaternion being read (w,x,y,z as the core holds it, any nonzero length), the
+   * seed of the last "Random q" (0: none yet; the next press uses seed + 1) and the camera.
+   */
+  params: {
+    steps: choice(STEP_CHOICES.map(String), String(DEFAULT_DRIFT.steps)),
+    'step-angle': number(DEFAULT_DRIFT.stepAngle),
+    axis: numbers(3, DEFAULT_DRIFT.axis, { nonzero: true }),
+    renormalize: flag(false),
+    interval: choice(INTERVAL_CHOICES.map(String), String(DEFAULT_DRIFT.interval)),
+    q: numbers(4, FIRST_Q, { nonzero: true }),
+    seed: number(0, { min: 0, max: MAX_SEED, integer: true }),
+    camera: numbers(2, null, { min: -100, max: 100 }),
+  },
   mount(root, { core, settings }) {
     const { fmt, formatAngle, formatQuaternion, formatVector, orderLabel, toUnit, fromUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
@@ -96,7 +119,7 @@ export default {
       label: 'k =',
       name: 'interval',
       value: drift.interval,
-      options: [1, 10, 100, 1000].map((k) => [k, `every ${k === 1 ? 'step' : `${k} steps`}`]),
+      options: INTERVAL_CHOICES.map((k) => [k, `every ${k === 1 ? 'step' : `${k} steps`}`]),
       onValue: (v) => guarded(() => setDrift({ interval: Number(v) })),
     });
 
@@ -312,9 +335,104 @@ export default {
     refreshUnits();
     refresh();
 
+    /** Runs the experiment `next` (all of it or nothing) and keeps it. */
+    const runDrift = (next) => {
+      scene.setDrift(next.steps, next.stepAngle, next.axis[0], next.axis[1], next.axis[2], next.interval);
+      Object.assign(drift, next, { axis: [...next.axis] });
+    };
+    /**
+     * Runs the experiment of a link; if the core refuses it, finds the refused parts (each tried
+     * with the defaults for the rest, with N = 1 where N is not the part tried, so it is quick),
+     * says so, and runs the defaults for those.
+     */
+    function applyDrift(next, messages) {
+      let refusal;
+      try {
+        runDrift(next);
+        return;
+      } catch (err) {
+        refusal = err;
+      }
+      const good = { ...DEFAULT_DRIFT, axis: [...DEFAULT_DRIFT.axis] };
+      const before = messages.length;
+      for (const [key, what] of [
+        ['steps', 'steps'],
+        ['stepAngle', 'step-angle'],
+        ['axis', 'axis'],
+        ['interval', 'interval'],
+      ]) {
+        try {
+          runDrift({ ...good, steps: key === 'steps' ? next.steps : 1, [key]: next[key] });
+          good[key] = next[key];
+        } catch (err) {
+          messages.push(`${what}: ${errorText(err)}; the default is used`);
+        }
+      }
+      try {
+        runDrift(good);
+        if (messages.length === before) messages.push(`the drift experiment: ${errorText(refusal)}; the value before stays`);
+      } catch (err) {
+        messages.push(`the drift experiment: ${errorText(err)}; the defaults are used`);
+        runDrift({ ...DEFAULT_DRIFT, axis: [...DEFAULT_DRIFT.axis] });
+      }
+    }
+
     return {
       /** One draw of the cached experiment, for measuring the frame time (nothing recomputed). */
       frame: () => scene.draw(),
+      /** The state for a link (see `params`). */
+      getState: () => ({
+        steps: String(drift.steps),
+        'step-angle': drift.stepAngle,
+        axis: [...drift.axis],
+        renormalize: scene.renormalize,
+        interval: String(drift.interval),
+        q: [...currentQ],
+        seed,
+        camera: Array.from(scene.camera()),
+      }),
+      /** Shows a state read from a link; returns messages for the parts the core refused. */
+      setState(state) {
+        const messages = [];
+        const attempt = (what, fn, fallback) => {
+          try {
+            fn();
+          } catch (err) {
+            messages.push(`${what}: ${errorText(err)}; the default is used`);
+            fallback();
+          }
+        };
+        applyDrift({ steps: Number(state.steps), stepAngle: state['step-angle'], axis: [...state.axis], interval: Number(state.interval) }, messages);
+        scene.setRenormalize(state.renormalize);
+        // Where the quaternion came from: the first preset, the last "Random q", or the link.
+        seed = state.seed;
+        source = 'from the link';
+        if (sameNumbers(state.q, FIRST_Q)) source = 'preset: 90° about x';
+        else if (seed > 0) {
+          try {
+            scene.random(seed);
+            if (sameNumbers(Array.from(scene.reading()).slice(0, 4), state.q)) source = `random, seed ${seed}`;
+          } catch {
+            // the quaternion is set from the link just below
+          }
+        }
+        attempt(
+          'q',
+          () => scene.setQuaternion(state.q[0], state.q[1], state.q[2], state.q[3]),
+          () => {
+            scene.setQuaternion(...FIRST_Q);
+            source = 'preset: 90° about x';
+          },
+        );
+        if (state.camera) attempt('camera', () => scene.setCamera(state.camera[0], state.camera[1]), () => scene.resetCamera());
+        else scene.resetCamera();
+        for (const f of [stepAngle, ...axisFields, ...qFields]) f.error('');
+        axisFields.forEach((f, i) => f.set(drift.axis[i]));
+        refreshUnits();
+        showMessage('');
+        refresh();
+        return messages;
+      },
       unmount() {
         stopDrag();
         ui.canvas.removeEventListener('keydown', onKey);
