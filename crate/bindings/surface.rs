@@ -105,7 +105,11 @@ macro_rules! camera_methods {
             /// Puts the camera at `yaw` and `pitch` radians: the yaw wraps into `[0, 2 pi)`, the
             /// pitch is kept within `+-1.5`. NaN or infinity throws and the camera stays.
             #[wasm_bindgen(js_name = setCamera)]
-            pub fn set_camera(&mut self, yaw: f64, pitch: f64) -> Result<(), wasm_bindgen::JsError> {
+            pub fn set_camera(
+                &mut self,
+                yaw: f64,
+                pitch: f64,
+            ) -> Result<(), wasm_bindgen::JsError> {
                 let $this = self;
                 ($camera).set_orbit(yaw, pitch).map_err(super::js)
             }
