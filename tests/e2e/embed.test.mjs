@@ -12,6 +12,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';
+import { pathToFileURL } from 'node:url';
 
 import { launchBrowser, repoDir, webDir } from './server.mjs';
 import { startStaticServer } from './static-server.mjs';
@@ -19,7 +20,9 @@ import { VIEWPORT, screenshot, sleep } from './harness.mjs';
 
 const DIST = path.join(repoDir, 'dist');
 const PREFIX = '/courses/vgp334/playground/';
-const SCENE_IDS = ['complex', 'algebra', 'axis-angle', 'conventions', 'slerp', 'gimbal', 'pros-cons'];
+// Every scene of the playground, from its list (the module loads in node: no DOM at import).
+const { SCENES } = await import(pathToFileURL(path.join(webDir, 'scenes', 'index.js')).href);
+const SCENE_IDS = SCENES.map((s) => s.id);
 
 let browser;
 let site; // dist/ under PREFIX, on 127.0.0.1, with Access-Control-Allow-Origin: * (like GitHub Pages)
@@ -153,6 +156,8 @@ function perturbed(params) {
       if (p.integer) state[p.name] = p.fallback + 1 <= p.max ? p.fallback + 1 : p.fallback - 1;
       else if (p.max - p.min <= 1e6) state[p.name] = p.min + (p.max - p.min) * 0.3712345678901234;
       else state[p.name] = p.fallback + 0.3712345678901234;
+    } else if (p.kind === 'text') {
+      state[p.name] = `${p.fallback}\n(1 + 2i) * 3`;
     } else if (p.kind === 'numbers') {
       const base = p.fallback ?? Array(p.n).fill(0.2);
       state[p.name] = base.map((v, i) => inRange(v + 0.2718281828459045 + 0.0123456789 * i, p.min, p.max));

@@ -114,6 +114,26 @@ export function choice(values, fallback, { label } = {}) {
   };
 }
 
+/**
+ * Free text (a typed expression), at most `maxLength` characters; control characters other
+ * than line breaks and tabs are refused. Shown only as text, never as HTML.
+ * Example: `text('p * q', { maxLength: 2000 })`.
+ */
+export function text(fallback, { maxLength = MAX_VALUE_LENGTH, label } = {}) {
+  return {
+    kind: 'text',
+    fallback,
+    label,
+    maxLength,
+    read(value, name) {
+      if (/[\u0000-\u0008\u000b\u000c\u000e-\u001f\u007f]/.test(value)) return { error: `${name}: the text has control characters` };
+      return { value };
+    },
+    write: (v) => v,
+    equal: (a, b) => a === b,
+  };
+}
+
 /** On or off: `1`/`0` (also `true`/`false`). */
 export function flag(fallback, { label } = {}) {
   return {
@@ -187,8 +207,9 @@ export function readState(scene, pairs, base = undefined) {
   }
   for (const [name, value] of seen) {
     const spec = params[name];
-    if (value.length > MAX_VALUE_LENGTH) {
-      messages.push(`${name}: the value is too long (${value.length} characters, at most ${MAX_VALUE_LENGTH}); ${base ? 'the value before stays' : 'the default is used'}`);
+    const limit = spec.maxLength ?? MAX_VALUE_LENGTH;
+    if (value.length > limit) {
+      messages.push(`${name}: the value is too long (${value.length} characters, at most ${limit}); ${base ? 'the value before stays' : 'the default is used'}`);
       continue;
     }
     const { value: parsed, error } = spec.read(value, name);
@@ -252,5 +273,6 @@ export function describeParams(scene) {
     ...(spec.values ? { values: [...spec.values] } : {}),
     ...(spec.integer ? { integer: true } : {}),
     ...(spec.nonzero ? { nonzero: true } : {}),
+    ...(spec.kind === 'text' ? { maxLength: spec.maxLength } : {}),
   }));
 }
