@@ -335,6 +335,17 @@ fn angles_are_kept_in_minus_pi_to_pi() {
 }
 
 #[wasm_bindgen_test(unsupported = test)]
+fn an_angle_already_in_range_is_kept_bit_for_bit() {
+    // (-0.7).rem_euclid(2 pi) - 2 pi is -0.7000000000000002: a typed or linked angle must not
+    // drift by an ulp just by being set.
+    for a in [-0.7, -3.0, 0.1, 2.5, -1e-300, 0.0] {
+        let g = gimbal("XYZ", [a, a, a]);
+        assert_eq!(g.angles(), [a, a, a], "angles {a} set and read back");
+    }
+    assert_close("wrap_angle(-pi) is pi", wrap_angle(-PI), PI, 0.0);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
 fn bad_input_keeps_the_last_good_state() {
     let mut g = gimbal("ZYX", [0.1, 0.2, 0.3]);
     let before = g.clone();

@@ -67,8 +67,13 @@ fn unit(axis: usize) -> DVec3 {
     [DVec3::X, DVec3::Y, DVec3::Z][axis.min(2)]
 }
 
-/// `angle` in (-pi, pi].
+/// `angle` in (-pi, pi], in radians: an angle already in that range comes back bit for bit
+/// (so a typed or linked angle such as -0.7 is not moved by an ulp); others are wrapped by
+/// whole turns. Example: `wrap_angle(4.0)` is `4.0 - 2 pi`.
 pub fn wrap_angle(angle: f64) -> f64 {
+    if angle > -PI && angle <= PI {
+        return angle;
+    }
     let r = angle.rem_euclid(TAU);
     if r > PI {
         r - TAU
