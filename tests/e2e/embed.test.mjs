@@ -348,9 +348,15 @@ const BAD = [
 ];
 
 describe('bad input', () => {
-  test('every bad value in the full page address gives a plain-text message and the default, and the scene keeps working', async () => {
-    for (const [what, bad, message] of BAD) {
-      const { context, page, problems } = await open(`${site.url}index.html#slerp?v=1&play=0&${bad}`);
+  test('every bad value in the full page address and the frame address gives a plain-text message and the default, and the scene keeps working', async () => {
+    // (The frame's state is in its query, which goes to the server: a 100 kB address is refused
+    // there, as by any server, before the page could say anything. The page's is in the hash.)
+    const cases = BAD.flatMap(([what, bad, message]) => [
+      [`${what} (page)`, `index.html#slerp?v=1&play=0&${bad}`, message],
+      ...(bad.length > 10_000 ? [] : [[`${what} (frame)`, `embed.html?scene=slerp&v=1&play=0&${bad}`, message]]),
+    ]);
+    for (const [what, url, message] of cases) {
+      const { context, page, problems } = await open(`${site.url}${url}`);
       const text = await page.locator('.link-messages').textContent();
       assert.match(text, message, `${what}: the message shown`);
       assert.equal(await page.locator('.link-messages script, .link-messages img').count(), 0, `${what}: no markup from the link`);
@@ -364,6 +370,17 @@ describe('bad input', () => {
       await assertClean(page, problems, what);
       await context.close();
     }
+  });
+
+  test('a zero quaternion in a link is refused with a message, and the scene shows its default', async () => {
+    const { context, page, problems } = await open(`${site.url}index.html#pros-cons?v=1&q=0,0,0,0`);
+    assert.match(await page.locator('.link-messages').textContent(), /q: the value is zero, which has no direction; the default is used/);
+    const q = (await page.evaluate(() => window.__qp.host.state())).q;
+    // The default: 90 degrees about x, (cos 45°, sin 45°, 0, 0).
+    assert.ok(Math.abs(q[0] - Math.SQRT1_2) < 1e-15 && Math.abs(q[1] - Math.SQRT1_2) < 1e-15 && q[2] === 0 && q[3] === 0, `q = ${q}`);
+    assert.ok((await drawnFraction(page)) > 0.05, 'the scene draws');
+    await assertClean(page, problems, 'a zero quaternion');
+    await context.close();
   });
 
   test('an unknown scene, in the page, the frame and the element, shows the first scene with a message', async () => {
