@@ -36,6 +36,8 @@ async function main() {
   messages.push(...originMessages);
   // Each embed has its own settings, not saved (a link says everything).
   const settings = createSettings({ persist: false });
+  // Lecture-hall mode (lecture=1): large text and thick lines, as on the full page.
+  settings.subscribe((s) => document.documentElement.classList.toggle('lecture', s.lecture));
   document.title = `${scene.title} · Quaternion Playground`;
   root.dataset.scene = scene.id;
   const base = new URL('.', location.href).href;

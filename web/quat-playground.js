@@ -32,6 +32,7 @@ export class QuatPlayground extends HTMLElement {
   #host = null;
   #scene = null;
   #root = null;
+  #frame = null;
   #status = null;
   #pending = null;
   #generation = 0;
@@ -41,7 +42,8 @@ export class QuatPlayground extends HTMLElement {
     const shadow = this.attachShadow({ mode: 'open' });
     this.#root = el('main', { class: 'scene-root', part: 'scene' });
     this.#status = el('p', { class: 'app-status', role: 'alert' });
-    shadow.append(el('link', { rel: 'stylesheet', href: STYLE_URL }), el('div', { class: 'qp-embed' }, this.#root, this.#status));
+    this.#frame = el('div', { class: 'qp-embed' }, this.#root, this.#status);
+    shadow.append(el('link', { rel: 'stylesheet', href: STYLE_URL }), this.#frame);
   }
 
   connectedCallback() {
@@ -118,7 +120,10 @@ export class QuatPlayground extends HTMLElement {
     this.#scene = scene;
     this.#root.dataset.scene = scene.id;
     try {
-      this.#host = hostScene(this.#root, scene, { core: coreModule, settings: createSettings({ persist: false }), share: { base: BASE } });
+      const settings = createSettings({ persist: false });
+      // Lecture-hall mode (lecture="1"): large text and thick lines inside this element only.
+      settings.subscribe((s) => this.#frame.classList.toggle('lecture', s.lecture));
+      this.#host = hostScene(this.#root, scene, { core: coreModule, settings, share: { base: BASE } });
       this.#host.load(attributePairs(this).filter(([n]) => n !== 'class' && n !== 'id' && n !== 'style' && n !== 'hidden' && !n.startsWith('aria-') && !n.startsWith('data-')));
     } catch (err) {
       messages.push(`This scene could not start: ${errorText(err)}`);

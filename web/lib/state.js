@@ -156,10 +156,11 @@ export const SETTING_PARAMS = Object.freeze({
   order: choice(['wxyz', 'xyzw'], 'wxyz', { label: 'component order' }),
   unit: choice(['rad', 'deg'], 'rad', { label: 'angle unit' }),
   digits: number(4, { min: 0, max: 10, integer: true, label: 'decimals' }),
+  lecture: flag(false, { label: 'lecture-hall mode' }),
 });
 
 /** Link names of the settings and the names in settings.js. */
-export const SETTING_NAMES = Object.freeze({ order: 'order', unit: 'angleUnit', digits: 'digits' });
+export const SETTING_NAMES = Object.freeze({ order: 'order', unit: 'angleUnit', digits: 'digits', lecture: 'lecture' });
 
 /** Parameters that say where a state goes rather than what it is. */
 const ROUTING = new Set(['v', 'scene', 'origins']);
@@ -254,12 +255,12 @@ export function sameState(scene, a, b) {
 
 /** The settings part of a state, as settings.js names them. */
 export function settingsOf(state) {
-  return { order: state.order, angleUnit: state.unit, digits: state.digits };
+  return { order: state.order, angleUnit: state.unit, digits: state.digits, lecture: state.lecture };
 }
 
 /** The settings in a state's link names. */
 export function settingsState(s) {
-  return { order: s.order, unit: s.angleUnit, digits: s.digits };
+  return { order: s.order, unit: s.angleUnit, digits: s.digits, lecture: s.lecture };
 }
 
 /** A scene's parameters as plain data (for the README's table and the tests). */
