@@ -9,6 +9,7 @@
 //! [`interpolation`], [`scene`]) have no web types and are tested natively and in the browser.
 
 pub mod bindings;
+pub mod calculator;
 pub mod complex;
 pub mod error;
 pub mod euler;

@@ -16,6 +16,7 @@
 pub mod algebra;
 mod api;
 pub mod axis_angle;
+mod calculator;
 pub mod complex_plane;
 pub mod conventions;
 pub mod gimbal;
@@ -29,6 +30,7 @@ pub use api::*;
 #[allow(unused_imports)]
 pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, vector};
 pub use axis_angle::AxisAngleScene;
+pub use calculator::{calculator_functions, evaluate};
 pub use complex_plane::ComplexPlaneScene;
 pub use conventions::ConventionsScene;
 pub use gimbal::GimbalScene;
