@@ -8,5 +8,7 @@ import conventions from './conventions.js';
 import slerp from './slerp.js';
 import gimbal from './gimbal.js';
 import prosCons from './pros-cons.js';
+import calculator from './calculator.js';
 
-export const SCENES = [complex, algebra, axisAngle, conventions, slerp, gimbal, prosCons];
+// The calculator comes last: it is a tool for every part of the lecture, not a part of it.
+export const SCENES = [complex, algebra, axisAngle, conventions, slerp, gimbal, prosCons, calculator];
