@@ -231,7 +231,7 @@ fn the_working_shows_the_chosen_number_of_decimals() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn at_most_twelve_pieces_of_working_are_kept_and_the_rest_counted() {
-    let source = vec!["(i + j)(j + k)"; 20].join("; ");
+    let source = ["(i + j)(j + k)"; 20].join("; ");
     let r = eval(&source);
     assert_eq!(r.steps.len(), 12);
     assert_eq!(r.steps_omitted, 8);
@@ -271,14 +271,14 @@ fn values_print_in_the_calculators_own_syntax() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn a_long_chain_of_operations_is_refused_before_it_can_overflow_the_stack() {
-    let source = vec!["1"; 300].join(" + ");
+    let source = ["1"; 300].join(" + ");
     let e = evaluate(&source, &[], 4).expect_err("300 terms");
     assert!(
         e.message().contains("the expression is too long"),
         "{}",
         e.message()
     );
-    let fine = vec!["1"; 150].join(" + ");
+    let fine = ["1"; 150].join(" + ");
     assert_close("150 ones", eval(&fine).value.re(), 150.0, 0.0);
 }
 
@@ -454,4 +454,41 @@ fn the_embedded_corpus_list_names_every_file_in_the_corpus_folder() {
         listed, files,
         "run scripts/corpus-list.sh after changing the corpus"
     );
+}
+
+// ---- random token soup, under both targets ----
+
+#[wasm_bindgen_test(unsupported = test)]
+fn random_token_soup_never_breaks_the_fuzz_targets_checks() {
+    const PIECES: &[&str] = &[
+        "1", "2.5", "1e308", "0", ".", "e", "pi", "i", "j", "k", "ij", "p", "q", "x", "+", "-",
+        "*", "/", "^", "(", ")", ",", "=", "\n", ";", " ", "conj(", "inv(", "log(", "pow(", "rot(",
+        "slerp(", "rotate(", "axis(", "deg(", "#", "π", "−", "$",
+    ];
+    let mut rng = Rng::new(66);
+    for _ in 0..3 * SWEEP {
+        let n = 1 + (rng.next_u64() % 24) as usize;
+        let source: String = (0..n)
+            .map(|_| PIECES[(rng.next_u64() as usize) % PIECES.len()])
+            .collect();
+        check_source(&source);
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn results_that_overflow_are_errors_not_infinity() {
+    for source in [
+        "exp(1000)",
+        "(1e200 + 1e200j)^2",
+        "10^400",
+        "2^1000000",
+        "1e308 + 1e308",
+    ] {
+        let e = evaluate(source, &[], 4).expect_err(source);
+        assert!(
+            e.message().contains("the result is too large"),
+            "{source}: {}",
+            e.message()
+        );
+    }
 }
