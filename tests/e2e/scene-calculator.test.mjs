@@ -71,6 +71,7 @@ describe('scene 8: the calculator', () => {
       const decoration = await range.evaluate((e) => getComputedStyle(e).textDecorationLine);
       assert.match(decoration, /underline/, 'the range is drawn underlined');
       assert.equal(await readout(page, 'result'), '0.4400 + 0.0800i', 'the last good result stays');
+      assert.ok(await page.locator('.calc-panels').evaluate((e) => e.classList.contains('calc-stale')), 'and is marked as stale');
       assert.equal(await page.locator('[data-field="calc-source"]').getAttribute('aria-invalid'), 'true');
       await screenshot(page, 'calculator-error');
       // An error on the second line: the message names the line and the range is there.
@@ -81,6 +82,7 @@ describe('scene 8: the calculator', () => {
       await typeSource(page, 'a = 2\na / (i + i)');
       assert.equal(await page.locator('[data-readout="error range"]').count(), 0);
       assert.equal(await readout(page, 'result'), '0.0000 − 1.0000i', '2 / 2i = -i');
+      assert.ok(!(await page.locator('.calc-panels').evaluate((e) => e.classList.contains('calc-stale'))), 'no longer stale');
       await assertNoProblems(page, problems, 'bad input');
     } finally {
       await context.close();

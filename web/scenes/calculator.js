@@ -229,7 +229,7 @@ export default {
         echo.replaceChildren();
         setText(sourceMessage, '');
         input.removeAttribute('aria-invalid');
-        panels.classList.remove('calc-stale');
+        for (const e of [panels, ui.formula, ui.readout]) e.classList.remove('calc-stale');
         showResult(r);
       } catch (err) {
         const start = Number.isInteger(err?.start) ? err.start : 0;
@@ -239,7 +239,7 @@ export default {
         showRange(source, start, end);
         // The last good result stays, marked as not matching the text any more.
         if (lastGood) {
-          panels.classList.add('calc-stale');
+          for (const e of [panels, ui.formula, ui.readout]) e.classList.add('calc-stale');
           setText(stepsNote, 'The working above is for the last input that worked.');
         }
       }
