@@ -15,7 +15,8 @@ if [ "${1:-}" != "--list" ]; then
   cp "$src"/* "$tmp"/
   rm -f "$out"/[0-9a-f]*
   mkdir -p "$out"
-  (cd fuzz && cargo +nightly fuzz cmin calculator "$tmp" -- -max_len=512) >/dev/null 2>&1
+  # Edge coverage only (no hit counters), so that a few hundred inputs keep every edge.
+  (cd fuzz && cargo +nightly fuzz cmin calculator "$tmp" -- -max_len=512 -use_counters=0) >/dev/null 2>&1
   cp "$tmp"/* "$out"/
   rm -rf "$tmp"
 fi
