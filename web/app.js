@@ -95,6 +95,8 @@ function isControl(target) {
 
 document.addEventListener('keydown', (e) => {
   if (e.altKey || e.ctrlKey || e.metaKey) return;
+  // In a text box PageUp/PageDown move through the text, not through the scenes.
+  if (e.target instanceof Element && e.target.closest('textarea, [contenteditable]')) return;
   if (e.key === 'PageDown' || (e.key === 'ArrowRight' && !isControl(e.target))) {
     e.preventDefault();
     step(1);

@@ -157,7 +157,7 @@ function perturbed(params) {
       else if (p.max - p.min <= 1e6) state[p.name] = p.min + (p.max - p.min) * 0.3712345678901234;
       else state[p.name] = p.fallback + 0.3712345678901234;
     } else if (p.kind === 'text') {
-      state[p.name] = `${p.fallback}\n(1 + 2i) * 3`;
+      state[p.name] = p.multiline ? `${p.fallback}\n(1 + 2i) * 3` : `(${p.fallback}) * 2`;
     } else if (p.kind === 'numbers') {
       const base = p.fallback ?? Array(p.n).fill(0.2);
       state[p.name] = base.map((v, i) => inRange(v + 0.2718281828459045 + 0.0123456789 * i, p.min, p.max));

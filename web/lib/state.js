@@ -115,18 +115,20 @@ export function choice(values, fallback, { label } = {}) {
 }
 
 /**
- * Free text (a typed expression), at most `maxLength` characters; control characters other
- * than line breaks and tabs are refused. Shown only as text, never as HTML.
- * Example: `text('p * q', { maxLength: 2000 })`.
+ * Free text (a typed expression), at most `maxLength` characters, one line unless `multiline`;
+ * control characters other than line breaks and tabs are refused. Shown only as text, never as
+ * HTML. Example: `text('p * q\\n2i', { maxLength: 2000, multiline: true })`.
  */
-export function text(fallback, { maxLength = MAX_VALUE_LENGTH, label } = {}) {
+export function text(fallback, { maxLength = MAX_VALUE_LENGTH, multiline = false, label } = {}) {
   return {
     kind: 'text',
     fallback,
     label,
     maxLength,
+    multiline,
     read(value, name) {
       if (/[\u0000-\u0008\u000b\u000c\u000e-\u001f\u007f]/.test(value)) return { error: `${name}: the text has control characters` };
+      if (!multiline && /[\r\n]/.test(value)) return { error: `${name}: the text must be one line` };
       return { value };
     },
     write: (v) => v,
@@ -274,6 +276,6 @@ export function describeParams(scene) {
     ...(spec.values ? { values: [...spec.values] } : {}),
     ...(spec.integer ? { integer: true } : {}),
     ...(spec.nonzero ? { nonzero: true } : {}),
-    ...(spec.kind === 'text' ? { maxLength: spec.maxLength } : {}),
+    ...(spec.kind === 'text' ? { maxLength: spec.maxLength, multiline: spec.multiline } : {}),
   }));
 }
