@@ -72,7 +72,7 @@ export default {
     input.value = source;
     input.addEventListener('input', () => setSource(input.value));
 
-    const echo = el('pre', { class: 'calc-echo', 'aria-label': 'Where the input is wrong', dataset: { readout: 'error echo' } });
+    const echo = el('pre', { class: 'calc-echo', role: 'group', 'aria-label': 'Where the input is wrong', dataset: { readout: 'error echo' } });
     const sourceMessage = el('p', { id: 'calc-source-message', class: 'calc-message', role: 'status', dataset: { readout: 'calc message' } });
 
     const pqFields = {};
@@ -227,7 +227,7 @@ export default {
         const { left, right, result } = step.matrix;
         const rows = [0, 1, 2, 3].map((r) => left.slice(4 * r, 4 * r + 4));
         const d = Math.min(digits, 4);
-        const formula = el('div', { class: 'calc-matrix', 'aria-label': 'The product as the matrix P of the left factor times the right factor' });
+        const formula = el('div', { class: 'calc-matrix', role: 'group', 'aria-label': 'The product as the matrix P of the left factor times the right factor' });
         renderFormula(formula, `\\underset{P}{${texMatrix(rows, d)}}\\underset{q}{${texMatrix(right.map((v) => [v]), d)}} = \\underset{pq}{${texMatrix(result.map((v) => [v]), d)}}`);
         box.append(formula);
       }
