@@ -27,6 +27,13 @@ pub enum MathError {
         expected: usize,
         given: usize,
     },
+    /// A batch buffer whose length is not a whole number of items (4 floats per quaternion,
+    /// 3 per vector).
+    NotAMultiple {
+        what: &'static str,
+        multiple: usize,
+        given: usize,
+    },
     /// A size or ratio that must be greater than zero. `what` names it.
     NotPositive { what: String },
     /// A row or column index outside 0..=3.
@@ -60,6 +67,10 @@ impl fmt::Display for MathError {
             MathError::WrongLength { what, expected, given } => {
                 write!(f, "{what} needs exactly {expected} numbers, but {given} were given")
             }
+            MathError::NotAMultiple { what, multiple, given } => write!(
+                f,
+                "{what} must be a multiple of {multiple} numbers long, but {given} numbers were given"
+            ),
             MathError::NotPositive { what } => write!(f, "{what} must be greater than 0"),
             MathError::IndexOutOfRange { row, col } => write!(
                 f,

@@ -6,8 +6,9 @@
 //! column vectors (`v' = M v`); right-handed; `pq` applies `q` first when rotating.
 //!
 //! The math modules ([`complex`], [`quaternion`], [`rotation`], [`matrix`], [`euler`],
-//! [`interpolation`], [`scene`]) have no web types and are tested natively and in the browser.
+//! [`interpolation`], [`scene`], and the f32 batch kernels [`batch`]) have no web types and are tested natively and in the browser.
 
+pub mod batch;
 pub mod bindings;
 pub mod complex;
 pub mod error;
