@@ -2,6 +2,8 @@
 //!
 //! - [`api`]: the algebra of the lecture (`Complex`, `Quaternion`, `Matrix4`, the
 //!   interpolation functions).
+//! - [`batch`]: the f32 batch kernels on `Float32Array`s: `QuaternionBatch` (buffers in WASM
+//!   memory, read and written through views) and slice-taking functions.
 //! - One module per scene class, each drawing on a [`surface::Surface`] (the 2D context the page
 //!   passes in, so several scenes can live on one page).
 //!
@@ -16,6 +18,7 @@
 pub mod algebra;
 mod api;
 pub mod axis_angle;
+pub mod batch;
 pub mod complex_plane;
 pub mod conventions;
 pub mod gimbal;
@@ -29,6 +32,10 @@ pub use api::*;
 #[allow(unused_imports)]
 pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, vector};
 pub use axis_angle::AxisAngleScene;
+pub use batch::{
+    batch_hamilton_product, batch_nlerp, batch_rotate, batch_rotation_matrices, batch_slerp,
+    wasm_memory, QuaternionBatch,
+};
 pub use complex_plane::ComplexPlaneScene;
 pub use conventions::ConventionsScene;
 pub use gimbal::GimbalScene;
