@@ -131,28 +131,34 @@ pub fn hamilton_products_soa(a: Planes4, b: Planes4, out: Planes4Mut) -> MathRes
     let [aw, ax, ay, az] = a;
     let [bw, bx, by, bz] = b;
     let [ow, ox, oy, oz] = out;
-    let full = n / 4 * 4;
-    let mut i = 0;
-    while i < full {
+    let lhs = groups(aw).zip(groups(ax)).zip(groups(ay)).zip(groups(az));
+    let rhs = groups(bw).zip(groups(bx)).zip(groups(by)).zip(groups(bz));
+    let dst = ow
+        .chunks_exact_mut(4)
+        .zip(ox.chunks_exact_mut(4))
+        .zip(oy.chunks_exact_mut(4))
+        .zip(oz.chunks_exact_mut(4));
+    for (((((pw, px), py), pz), (((qw, qx), qy), qz)), (((rw, rx), ry), rz)) in
+        lhs.zip(rhs).zip(dst)
+    {
         let (p0, p1, p2, p3) = (
-            Vec4::from_slice(&aw[i..]),
-            Vec4::from_slice(&ax[i..]),
-            Vec4::from_slice(&ay[i..]),
-            Vec4::from_slice(&az[i..]),
+            Vec4::from_slice(pw),
+            Vec4::from_slice(px),
+            Vec4::from_slice(py),
+            Vec4::from_slice(pz),
         );
         let (q0, q1, q2, q3) = (
-            Vec4::from_slice(&bw[i..]),
-            Vec4::from_slice(&bx[i..]),
-            Vec4::from_slice(&by[i..]),
-            Vec4::from_slice(&bz[i..]),
+            Vec4::from_slice(qw),
+            Vec4::from_slice(qx),
+            Vec4::from_slice(qy),
+            Vec4::from_slice(qz),
         );
-        (p0 * q0 - p1 * q1 - p2 * q2 - p3 * q3).write_to_slice(&mut ow[i..]);
-        (p0 * q1 + p1 * q0 + p2 * q3 - p3 * q2).write_to_slice(&mut ox[i..]);
-        (p0 * q2 - p1 * q3 + p2 * q0 + p3 * q1).write_to_slice(&mut oy[i..]);
-        (p0 * q3 + p1 * q2 - p2 * q1 + p3 * q0).write_to_slice(&mut oz[i..]);
-        i += 4;
+        (p0 * q0 - p1 * q1 - p2 * q2 - p3 * q3).write_to_slice(rw);
+        (p0 * q1 + p1 * q0 + p2 * q3 - p3 * q2).write_to_slice(rx);
+        (p0 * q2 - p1 * q3 + p2 * q0 + p3 * q1).write_to_slice(ry);
+        (p0 * q3 + p1 * q2 - p2 * q1 + p3 * q0).write_to_slice(rz);
     }
-    for i in full..n {
+    for i in n / 4 * 4..n {
         let (p0, p1, p2, p3) = (aw[i], ax[i], ay[i], az[i]);
         let (q0, q1, q2, q3) = (bw[i], bx[i], by[i], bz[i]);
         ow[i] = p0 * q0 - p1 * q1 - p2 * q2 - p3 * q3;
@@ -161,6 +167,11 @@ pub fn hamilton_products_soa(a: Planes4, b: Planes4, out: Planes4Mut) -> MathRes
         oz[i] = p0 * q3 + p1 * q2 - p2 * q1 + p3 * q0;
     }
     Ok(())
+}
+
+/// Groups of exactly 4 floats, which let the compiler drop the bounds checks of SIMD loads.
+fn groups(p: &[f32]) -> std::slice::ChunksExact<'_, f32> {
+    p.chunks_exact(4)
 }
 
 /// The rotation matrix of `q / |q|` as glam's `Mat3A` (column vectors), for rotating many
@@ -204,11 +215,7 @@ pub fn rotate_vectors(q: Quat, v: &[f32], out: &mut [f32]) -> MathResult<()> {
 /// SIMD instruction.
 ///
 /// Errors: planes of different lengths. Singular input and NaN: as [`rotate_vectors`].
-pub fn rotate_vectors_soa(
-    q: Quat,
-    v: [&[f32]; 3],
-    out: [&mut [f32]; 3],
-) -> MathResult<()> {
+pub fn rotate_vectors_soa(q: Quat, v: [&[f32]; 3], out: [&mut [f32]; 3]) -> MathResult<()> {
     let n = plane_len(
         "every plane (x, y, z in and out) has the same length:",
         &[
@@ -239,17 +246,23 @@ pub fn rotate_vectors_soa(
         s(m21),
         s(m22),
     );
-    let full = n / 4 * 4;
-    let mut i = 0;
-    while i < full {
-        let x = Vec4::from_slice(&vx[i..]);
-        let y = Vec4::from_slice(&vy[i..]);
-        let z = Vec4::from_slice(&vz[i..]);
-        (s00 * x + s01 * y + s02 * z).write_to_slice(&mut ox[i..]);
-        (s10 * x + s11 * y + s12 * z).write_to_slice(&mut oy[i..]);
-        (s20 * x + s21 * y + s22 * z).write_to_slice(&mut oz[i..]);
-        i += 4;
+    let src = vx
+        .chunks_exact(4)
+        .zip(vy.chunks_exact(4))
+        .zip(vz.chunks_exact(4));
+    let dst = ox
+        .chunks_exact_mut(4)
+        .zip(oy.chunks_exact_mut(4))
+        .zip(oz.chunks_exact_mut(4));
+    for (((px, py), pz), ((rx, ry), rz)) in src.zip(dst) {
+        let x = Vec4::from_slice(px);
+        let y = Vec4::from_slice(py);
+        let z = Vec4::from_slice(pz);
+        (s00 * x + s01 * y + s02 * z).write_to_slice(rx);
+        (s10 * x + s11 * y + s12 * z).write_to_slice(ry);
+        (s20 * x + s21 * y + s22 * z).write_to_slice(rz);
     }
+    let full = n / 4 * 4;
     for i in full..n {
         let (x, y, z) = (vx[i], vy[i], vz[i]);
         ox[i] = m00 * x + m01 * y + m02 * z;
@@ -266,7 +279,11 @@ fn pairwise(
     f: impl Fn(Quat, Quat) -> Quat,
 ) -> MathResult<()> {
     quaternion_count("the start quaternions (4 numbers each)", a.len())?;
-    check_len("the end quaternions, as many as the starts,", a.len(), b.len())?;
+    check_len(
+        "the end quaternions, as many as the starts,",
+        a.len(),
+        b.len(),
+    )?;
     check_len("the output, as long as the starts,", a.len(), out.len())?;
     for ((pa, pb), po) in a
         .chunks_exact(4)

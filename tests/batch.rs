@@ -75,8 +75,18 @@ fn products_match_the_f64_core_and_glam() {
             let core = hamilton_product(ea[i], eb[i]);
             // Each component sums 4 products of numbers in [-1, 1]: 4 roundings of at most
             // 6e-8 each, plus the final one; 5e-7 leaves room.
-            assert_quat(&format!("a_{i} b_{i} vs the core, n = {n}"), at(&out, i), core, 5e-7);
-            assert_quat(&format!("a_{i} b_{i} vs glam f64, n = {n}"), at(&out, i), ea[i] * eb[i], 5e-7);
+            assert_quat(
+                &format!("a_{i} b_{i} vs the core, n = {n}"),
+                at(&out, i),
+                core,
+                5e-7,
+            );
+            assert_quat(
+                &format!("a_{i} b_{i} vs glam f64, n = {n}"),
+                at(&out, i),
+                ea[i] * eb[i],
+                5e-7,
+            );
         }
     }
 }
@@ -110,8 +120,18 @@ fn soa_products_equal_the_interleaved_ones() {
         hamilton_products_soa([&aw, &ax, &ay, &az], [&bw, &bx, &by, &bz], [ow, ox, oy, oz])
             .expect("lengths match");
         for i in 0..n {
-            let got = quaternion(o[0][i] as f64, o[1][i] as f64, o[2][i] as f64, o[3][i] as f64);
-            assert_quat(&format!("SoA a_{i} b_{i}, n = {n}"), got, hamilton_product(ea[i], eb[i]), 5e-7);
+            let got = quaternion(
+                o[0][i] as f64,
+                o[1][i] as f64,
+                o[2][i] as f64,
+                o[3][i] as f64,
+            );
+            assert_quat(
+                &format!("SoA a_{i} b_{i}, n = {n}"),
+                got,
+                hamilton_product(ea[i], eb[i]),
+                5e-7,
+            );
         }
     }
 }
@@ -151,11 +171,20 @@ fn rotations_match_the_core_in_both_layouts() {
         for i in 0..n {
             let vi = DVec3::new(v[3 * i] as f64, v[3 * i + 1] as f64, v[3 * i + 2] as f64);
             let expected = rotate_vector(q_exact, vi).expect("nonzero q");
-            let got = DVec3::new(out[3 * i] as f64, out[3 * i + 1] as f64, out[3 * i + 2] as f64);
+            let got = DVec3::new(
+                out[3 * i] as f64,
+                out[3 * i + 1] as f64,
+                out[3 * i + 2] as f64,
+            );
             let got_soa = DVec3::new(soa[0][i] as f64, soa[1][i] as f64, soa[2][i] as f64);
             // |v| < 9: R_q entries off by ~2e-7 times |v|, plus 3 roundings of the sum.
             let tol = 4e-7 * vi.length().max(1.0);
-            assert_vec3(&format!("interleaved R_q v_{i}, n = {n}"), got, expected, tol);
+            assert_vec3(
+                &format!("interleaved R_q v_{i}, n = {n}"),
+                got,
+                expected,
+                tol,
+            );
             assert_vec3(&format!("SoA R_q v_{i}, n = {n}"), got_soa, expected, tol);
         }
     }
@@ -174,7 +203,12 @@ fn slerp_matches_the_core_sin_formula() {
                 let expected = interpolation::slerp(ea[i], eb[i], t, Path::Shortest).expect("unit");
                 // glam's f32 slerp takes Omega from a polynomial acos (DirectXMath's, error
                 // about 1e-7 rad) and sin in f32; 2e-6 covers the f32 rounding of the weights.
-                assert_quat(&format!("slerp(a_{i}, b_{i}, {t}), n = {n}"), at(&out, i), expected, 2e-6);
+                assert_quat(
+                    &format!("slerp(a_{i}, b_{i}, {t}), n = {n}"),
+                    at(&out, i),
+                    expected,
+                    2e-6,
+                );
             }
         }
     }
@@ -208,7 +242,12 @@ fn nlerp_matches_the_core() {
                 let expected = interpolation::nlerp(ea[i], eb[i], t).expect("nonzero");
                 // A lerp and a normalization: a few roundings of numbers up to 3 (t = 2), over
                 // a norm that can be as small as ~0.7; 1e-6.
-                assert_quat(&format!("nlerp(a_{i}, b_{i}, {t}), n = {n}"), at(&out, i), expected, 1e-6);
+                assert_quat(
+                    &format!("nlerp(a_{i}, b_{i}, {t}), n = {n}"),
+                    at(&out, i),
+                    expected,
+                    1e-6,
+                );
             }
         }
     }
@@ -220,7 +259,9 @@ fn matrices_are_r_q_row_by_row() {
     let (s, c) = FRAC_PI_4.sin_cos();
     let mut out = [0.0_f32; 16];
     to_matrices(&[c as f32, 0.0, 0.0, s as f32], &mut out).expect("lengths match");
-    let expected = [0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    let expected = [
+        0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    ];
     assert_all_close("R_q of 90 about z", &out.map(f64::from), &expected, 3e-7);
 
     let mut rng = Rng::new(507);
@@ -247,14 +288,24 @@ fn wrong_lengths_are_errors_and_leave_the_output_alone() {
     let not_multiple = |e: MathError| matches!(e, MathError::NotAMultiple { .. });
     let wrong = |e: MathError| matches!(e, MathError::WrongLength { .. });
 
-    assert!(not_multiple(hamilton_products(&four[..3], &four[..3], &mut out[..3]).unwrap_err()));
-    assert!(wrong(hamilton_products(&four, &eight, &mut out).unwrap_err()));
-    assert!(wrong(hamilton_products(&eight, &eight, &mut out).unwrap_err()));
+    assert!(not_multiple(
+        hamilton_products(&four[..3], &four[..3], &mut out[..3]).unwrap_err()
+    ));
+    assert!(wrong(
+        hamilton_products(&four, &eight, &mut out).unwrap_err()
+    ));
+    assert!(wrong(
+        hamilton_products(&eight, &eight, &mut out).unwrap_err()
+    ));
     assert!(wrong(slerp(&four, &eight, 0.5, &mut out).unwrap_err()));
     assert!(wrong(nlerp(&four, &four, 0.5, &mut out8).unwrap_err()));
     assert!(wrong(to_matrices(&four, &mut out8).unwrap_err()));
-    assert!(not_multiple(rotate_vectors(Quat::IDENTITY, &four, &mut out).unwrap_err()));
-    assert!(wrong(rotate_vectors(Quat::IDENTITY, &four[..3], &mut out).unwrap_err()));
+    assert!(not_multiple(
+        rotate_vectors(Quat::IDENTITY, &four, &mut out).unwrap_err()
+    ));
+    assert!(wrong(
+        rotate_vectors(Quat::IDENTITY, &four[..3], &mut out).unwrap_err()
+    ));
     let (x, y) = ([0.0_f32; 4], [0.0_f32; 3]);
     let (mut ox, mut oy, mut oz) = ([0.0_f32; 4], [0.0_f32; 4], [0.0_f32; 4]);
     assert!(wrong(
@@ -274,15 +325,33 @@ fn nan_propagates_to_its_own_pair_only() {
     let b = [1.0_f32, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0];
     let mut out = [0.0_f32; 8];
     hamilton_products(&a, &b, &mut out).expect("lengths match");
-    assert!(out[..4].iter().any(|v| v.is_nan()), "the NaN pair gives NaN: {out:?}");
-    assert_eq!(&out[4..], &[0.0, 1.0, 0.0, 0.0], "1 * i = i, untouched by the NaN next door");
+    assert!(
+        out[..4].iter().any(|v| v.is_nan()),
+        "the NaN pair gives NaN: {out:?}"
+    );
+    assert_eq!(
+        &out[4..],
+        &[0.0, 1.0, 0.0, 0.0],
+        "1 * i = i, untouched by the NaN next door"
+    );
 
     let mut v = [0.0_f32; 6];
     rotate_vectors(Quat::IDENTITY, &[f32::NAN, 0.0, 0.0, 1.0, 2.0, 3.0], &mut v).expect("lengths");
     assert!(v[0].is_nan(), "the NaN vector stays NaN: {v:?}");
-    assert_eq!(&v[3..], &[1.0, 2.0, 3.0], "the identity leaves the other vector alone");
+    assert_eq!(
+        &v[3..],
+        &[1.0, 2.0, 3.0],
+        "the identity leaves the other vector alone"
+    );
 
-    rotate_vectors(Quat::from_xyzw(0.0, 0.0, 0.0, 0.0), &[1.0, 2.0, 3.0], &mut v[..3])
-        .expect("lengths");
-    assert!(v[..3].iter().all(|c| c.is_nan()), "the zero quaternion gives NaN: {v:?}");
+    rotate_vectors(
+        Quat::from_xyzw(0.0, 0.0, 0.0, 0.0),
+        &[1.0, 2.0, 3.0],
+        &mut v[..3],
+    )
+    .expect("lengths");
+    assert!(
+        v[..3].iter().all(|c| c.is_nan()),
+        "the zero quaternion gives NaN: {v:?}"
+    );
 }

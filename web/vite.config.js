@@ -14,6 +14,12 @@ export default defineConfig({
     // Never inline the .wasm (or anything else) as a data: URL.
     assetsInlineLimit: 0,
   },
+  // The benchmark's JS peer libraries are imported lazily (import() in lib/bench-suite.js).
+  // Listing them here makes the dev server pre-bundle them at start-up, instead of discovering
+  // them at the first import() and reloading the page to re-optimize.
+  optimizeDeps: {
+    include: ['gl-matrix', 'quaternion', 'three/src/math/Quaternion.js', 'three/src/math/Vector3.js', 'three/src/math/Matrix4.js'],
+  },
   // The page's Content-Security-Policy meta tag (index.html) holds in dev too: Vite's dev client
   // is a 'self' script, and its HMR WebSocket to the same host and port is 'self' under CSP
   // level 3 (default-src), so no connect-src ws: is needed. The CSS is a <link>, not a

@@ -11,7 +11,7 @@
 //!
 //! Layouts (see [`crate::batch`]): quaternions 4 floats each in the lecture's order
 //! `(w, x, y, z)`; vectors 3 floats `(x, y, z)`; matrices 16 floats row by row. The SoA
-//! methods read planes: plane `k` of a buffer starts at float `k * capacity`.
+//! methods read planes: plane `k` of a buffer starts at float `k * planeStride`.
 //!
 //! Bad input (a count above the capacity or not a whole number, slices of mismatched length,
 //! a non-finite `t` or rotation quaternion, the zero rotation quaternion) throws an `Error` with
@@ -35,11 +35,11 @@ pub fn wasm_memory() -> JsValue {
     wasm_bindgen::memory()
 }
 
-fn zeroed(what: &str, len: usize) -> Result<Vec<f32>, JsError> {
+fn zeroed(len: usize) -> Result<Vec<f32>, JsError> {
     let mut v = Vec::new();
     v.try_reserve_exact(len).map_err(|_| {
         JsError::new(&format!(
-            "not enough memory for the batch's {what} buffer ({len} floats): choose a smaller capacity"
+            "not enough memory for the batch's buffers ({len} floats): choose a smaller capacity"
         ))
     })?;
     v.resize(len, 0.0);
@@ -72,30 +72,61 @@ fn parameter(t: f64) -> Result<f32, JsError> {
     }
 }
 
+/// Floats per 4 KiB page.
+const PAGE: usize = 1024;
+/// Floats between the "colours" of two planes: 80 floats = 320 bytes.
+const COLOUR: usize = 80;
+
+/// The smallest `x >= from` with `x = colour (mod PAGE)`.
+fn place(from: usize, colour: usize) -> usize {
+    from + (colour + PAGE - from % PAGE) % PAGE
+}
+
 /// Buffers for N quaternions, pairs and vectors in WASM memory, allocated once; see the module
 /// documentation and the README's "Batch API". Every method takes the count `n` of items to
 /// process (from the start of each buffer), at most the capacity.
 ///
-/// | buffer    | floats     | holds                                                        |
-/// |-----------|------------|--------------------------------------------------------------|
-/// | `a`, `b`  | 4 capacity | quaternions (w, x, y, z), or SoA planes w, x, y, z           |
-/// | `out`     | 16 capacity| results: quaternions (4 per item) or matrices (16 per item)  |
-/// | `vectors` | 3 capacity | vectors (x, y, z), or SoA planes x, y, z                     |
-/// | `rotated` | 3 capacity | rotated vectors, same layout as `vectors`                    |
+/// | buffer    | floats at least | holds                                                    |
+/// |-----------|-----------------|----------------------------------------------------------|
+/// | `a`, `b`  | 4 capacity      | quaternions (w, x, y, z), or SoA planes w, x, y, z       |
+/// | `out`     | 16 capacity     | results: quaternions (4 per item) or matrices (16 each)  |
+/// | `vectors` | 3 capacity      | vectors (x, y, z), or SoA planes x, y, z                 |
+/// | `rotated` | 3 capacity      | rotated vectors, same layout as `vectors`                |
 ///
-/// In the SoA layout plane `k` starts at float `k * capacity` of its buffer.
+/// In the SoA layout plane `k` of a buffer starts at float `k * planeStride` of it
+/// (`planeStride >= capacity`). The stride and the buffers' starts are padded so that no two
+/// streams a kernel reads and writes lie a multiple of 4 KiB apart: on x86 such loads wait for
+/// unrelated stores ("4K aliasing"), which made the SoA product 3 times slower.
 #[wasm_bindgen]
 pub struct QuaternionBatch {
     capacity: usize,
-    a: Vec<f32>,
-    b: Vec<f32>,
-    out: Vec<f32>,
-    vectors: Vec<f32>,
-    rotated: Vec<f32>,
+    stride: usize,
+    mem: Vec<f32>,
+    /// Float offsets in `mem` of a, b, out, vectors, rotated.
+    a: usize,
+    b: usize,
+    out: usize,
+    vectors: usize,
+    rotated: usize,
 }
 
-fn planes(buf: &[f32], stride: usize, n: usize) -> [&[f32]; 4] {
-    [0, 1, 2, 3].map(|k| &buf[k * stride..k * stride + n])
+impl QuaternionBatch {
+    fn ptr(&self, offset: usize) -> usize {
+        self.mem.as_ptr() as usize + 4 * offset
+    }
+}
+
+/// Splits `mem` at the float offsets `first < second` into the slice at `first` (length
+/// `len_first`) and the mutable slice at `second` (length `len_second`).
+fn split(
+    mem: &mut [f32],
+    first: usize,
+    len_first: usize,
+    second: usize,
+    len_second: usize,
+) -> (&[f32], &mut [f32]) {
+    let (head, tail) = mem.split_at_mut(second);
+    (&head[first..first + len_first], &mut tail[..len_second])
 }
 
 fn planes_mut(buf: &mut [f32], stride: usize, n: usize) -> [&mut [f32]; 4] {
@@ -117,13 +148,27 @@ impl QuaternionBatch {
             )));
         }
         let c = capacity as usize;
+        let stride = place(c, COLOUR);
+        let quads = 3 * stride + c; // 4 planes, and at least 4c floats interleaved
+        let triples = 2 * stride + c;
+        // Offsets relative to a 4 KiB boundary, found after allocating.
+        let a = 0;
+        let b = place(a + quads, 4 * COLOUR);
+        let out = place(b + quads, 8 * COLOUR);
+        let vectors = place(out + quads.max(16 * c), 0);
+        let rotated = place(vectors + triples, 4 * COLOUR);
+        let len = rotated + triples + PAGE;
+        let mem = zeroed(len)?;
+        let base = (PAGE - (mem.as_ptr() as usize / 4) % PAGE) % PAGE;
         Ok(QuaternionBatch {
             capacity: c,
-            a: zeroed("a", 4 * c)?,
-            b: zeroed("b", 4 * c)?,
-            out: zeroed("out", 16 * c)?,
-            vectors: zeroed("vectors", 3 * c)?,
-            rotated: zeroed("rotated", 3 * c)?,
+            stride,
+            mem,
+            a: base + a,
+            b: base + b,
+            out: base + out,
+            vectors: base + vectors,
+            rotated: base + rotated,
         })
     }
 
@@ -133,34 +178,41 @@ impl QuaternionBatch {
         self.capacity
     }
 
-    /// Byte offset of buffer `a` in `wasmMemory().buffer` (4 capacity floats).
+    /// Floats from one SoA plane of a buffer to the next (at least the capacity).
+    #[wasm_bindgen(getter, js_name = planeStride)]
+    pub fn plane_stride(&self) -> usize {
+        self.stride
+    }
+
+    /// Byte offset of buffer `a` in `wasmMemory().buffer` (4 capacity floats interleaved, or 4
+    /// planes of `capacity` floats, `planeStride` apart).
     #[wasm_bindgen(getter, js_name = aPtr)]
     pub fn a_ptr(&self) -> usize {
-        self.a.as_ptr() as usize
+        self.ptr(self.a)
     }
 
-    /// Byte offset of buffer `b` (4 capacity floats).
+    /// Byte offset of buffer `b` (as `a`).
     #[wasm_bindgen(getter, js_name = bPtr)]
     pub fn b_ptr(&self) -> usize {
-        self.b.as_ptr() as usize
+        self.ptr(self.b)
     }
 
-    /// Byte offset of buffer `out` (16 capacity floats).
+    /// Byte offset of buffer `out` (16 capacity floats, or 4 planes as `a`).
     #[wasm_bindgen(getter, js_name = outPtr)]
     pub fn out_ptr(&self) -> usize {
-        self.out.as_ptr() as usize
+        self.ptr(self.out)
     }
 
-    /// Byte offset of buffer `vectors` (3 capacity floats).
+    /// Byte offset of buffer `vectors` (3 capacity floats, or 3 planes `planeStride` apart).
     #[wasm_bindgen(getter, js_name = vectorsPtr)]
     pub fn vectors_ptr(&self) -> usize {
-        self.vectors.as_ptr() as usize
+        self.ptr(self.vectors)
     }
 
-    /// Byte offset of buffer `rotated` (3 capacity floats).
+    /// Byte offset of buffer `rotated` (as `vectors`).
     #[wasm_bindgen(getter, js_name = rotatedPtr)]
     pub fn rotated_ptr(&self) -> usize {
-        self.rotated.as_ptr() as usize
+        self.ptr(self.rotated)
     }
 
     fn count(&self, n: f64) -> Result<usize, JsError> {
@@ -174,26 +226,36 @@ impl QuaternionBatch {
         }
     }
 
+    /// The interleaved inputs a, b (4n floats each) and the output (`width` n floats).
+    fn pairs(&mut self, n: usize, width: usize) -> (&[f32], &[f32], &mut [f32]) {
+        let (head, tail) = self.mem.split_at_mut(self.out);
+        (
+            &head[self.a..self.a + 4 * n],
+            &head[self.b..self.b + 4 * n],
+            &mut tail[..width * n],
+        )
+    }
+
     /// `out[i] = a[i] b[i]` (Hamilton product) for the first `n` interleaved pairs.
     #[wasm_bindgen(js_name = hamiltonProduct)]
     pub fn hamilton_product(&mut self, n: f64) -> Result<(), JsError> {
         let n = self.count(n)?;
-        batch::hamilton_products(&self.a[..4 * n], &self.b[..4 * n], &mut self.out[..4 * n])
-            .map_err(js)
+        let (a, b, out) = self.pairs(n, 4);
+        batch::hamilton_products(a, b, out).map_err(js)
     }
 
     /// The Hamilton product in the SoA layout: planes w, x, y, z of `a` and `b` (plane k at
-    /// float `k * capacity`) to the same planes of `out`.
+    /// float `k * planeStride`) to the same planes of `out`.
     #[wasm_bindgen(js_name = hamiltonProductSoa)]
     pub fn hamilton_product_soa(&mut self, n: f64) -> Result<(), JsError> {
         let n = self.count(n)?;
-        let c = self.capacity;
-        batch::hamilton_products_soa(
-            planes(&self.a, c, n),
-            planes(&self.b, c, n),
-            planes_mut(&mut self.out, c, n),
-        )
-        .map_err(js)
+        let (s, a0, b0) = (self.stride, self.a, self.b);
+        let (head, tail) = self.mem.split_at_mut(self.out);
+        let head: &[f32] = head;
+        let plane = |start: usize, k: usize| &head[start + k * s..start + k * s + n];
+        let a = [0, 1, 2, 3].map(|k| plane(a0, k));
+        let b = [0, 1, 2, 3].map(|k| plane(b0, k));
+        batch::hamilton_products_soa(a, b, planes_mut(tail, s, n)).map_err(js)
     }
 
     /// Rotates the first `n` interleaved vectors (x, y, z) of `vectors` by `q = (w, x, y, z)`
@@ -201,22 +263,29 @@ impl QuaternionBatch {
     pub fn rotate(&mut self, n: f64, w: f64, x: f64, y: f64, z: f64) -> Result<(), JsError> {
         let n = self.count(n)?;
         let q = rotation(w, x, y, z)?;
-        batch::rotate_vectors(q, &self.vectors[..3 * n], &mut self.rotated[..3 * n]).map_err(js)
+        let (v, out) = split(&mut self.mem, self.vectors, 3 * n, self.rotated, 3 * n);
+        batch::rotate_vectors(q, v, out).map_err(js)
     }
 
     /// `rotate` in the SoA layout: planes x, y, z of `vectors` (plane k at float
-    /// `k * capacity`) to the same planes of `rotated`.
+    /// `k * planeStride`) to the same planes of `rotated`.
     #[wasm_bindgen(js_name = rotateSoa)]
     pub fn rotate_soa(&mut self, n: f64, w: f64, x: f64, y: f64, z: f64) -> Result<(), JsError> {
         let n = self.count(n)?;
         let q = rotation(w, x, y, z)?;
-        let c = self.capacity;
-        let v = &self.vectors;
-        let (r0, rest) = self.rotated.split_at_mut(c);
-        let (r1, r2) = rest.split_at_mut(c);
+        let s = self.stride;
+        let (v, out) = split(
+            &mut self.mem,
+            self.vectors,
+            2 * s + n,
+            self.rotated,
+            2 * s + n,
+        );
+        let (r0, rest) = out.split_at_mut(s);
+        let (r1, r2) = rest.split_at_mut(s);
         batch::rotate_vectors_soa(
             q,
-            [&v[..n], &v[c..c + n], &v[2 * c..2 * c + n]],
+            [&v[..n], &v[s..s + n], &v[2 * s..2 * s + n]],
             [&mut r0[..n], &mut r1[..n], &mut r2[..n]],
         )
         .map_err(js)
@@ -227,7 +296,8 @@ impl QuaternionBatch {
     pub fn slerp(&mut self, n: f64, t: f64) -> Result<(), JsError> {
         let n = self.count(n)?;
         let t = parameter(t)?;
-        batch::slerp(&self.a[..4 * n], &self.b[..4 * n], t, &mut self.out[..4 * n]).map_err(js)
+        let (a, b, out) = self.pairs(n, 4);
+        batch::slerp(a, b, t, out).map_err(js)
     }
 
     /// `out[i] = nlerp(a[i], b[i], t)` for the first `n` interleaved pairs. Throws for a
@@ -235,14 +305,16 @@ impl QuaternionBatch {
     pub fn nlerp(&mut self, n: f64, t: f64) -> Result<(), JsError> {
         let n = self.count(n)?;
         let t = parameter(t)?;
-        batch::nlerp(&self.a[..4 * n], &self.b[..4 * n], t, &mut self.out[..4 * n]).map_err(js)
+        let (a, b, out) = self.pairs(n, 4);
+        batch::nlerp(a, b, t, out).map_err(js)
     }
 
     /// `R_q` of the first `n` unit quaternions of `a`, 16 floats each, row by row, into `out`.
     #[wasm_bindgen(js_name = rotationMatrices)]
     pub fn rotation_matrices(&mut self, n: f64) -> Result<(), JsError> {
         let n = self.count(n)?;
-        batch::to_matrices(&self.a[..4 * n], &mut self.out[..16 * n]).map_err(js)
+        let (a, _, out) = self.pairs(n, 16);
+        batch::to_matrices(a, out).map_err(js)
     }
 }
 

@@ -10,7 +10,9 @@
 //
 // Layouts (the README's "Batch API"): quaternions 4 floats each in (w, x, y, z) order; vectors
 // 3 floats (x, y, z); matrices 16 floats row by row. The SoA planes: plane k of a buffer starts
-// at float k * capacity (`aPlanes = [w, x, y, z]`, `vectorPlanes = [x, y, z]`, ...).
+// at float k * batch.planeStride of it (`aPlanes = [w, x, y, z]`, `vectorPlanes = [x, y, z]`,
+// ...; each `capacity` floats; the stride is a little more than the capacity, padded so that
+// the planes are not a multiple of 4 KiB apart, which slows x86 loads down).
 // NaN in the data is not checked: it propagates to the result of its own pair or vector.
 
 /**
@@ -36,7 +38,8 @@ export class BatchViews {
     const c = this.capacity;
     const b = this.batch;
     const view = (ptr, floats) => new Float32Array(buffer, ptr, floats);
-    const planes = (whole, count) => Array.from({ length: count }, (_, k) => whole.subarray(k * c, (k + 1) * c));
+    const stride = b.planeStride;
+    const planes = (ptr, count) => Array.from({ length: count }, (_, k) => view(ptr + 4 * k * stride, c));
     this.buffer = buffer;
     this.views = {
       a: view(b.aPtr, 4 * c),
@@ -45,11 +48,11 @@ export class BatchViews {
       vectors: view(b.vectorsPtr, 3 * c),
       rotated: view(b.rotatedPtr, 3 * c),
     };
-    this.views.aPlanes = planes(this.views.a, 4);
-    this.views.bPlanes = planes(this.views.b, 4);
-    this.views.outPlanes = planes(this.views.out, 4);
-    this.views.vectorPlanes = planes(this.views.vectors, 3);
-    this.views.rotatedPlanes = planes(this.views.rotated, 3);
+    this.views.aPlanes = planes(b.aPtr, 4);
+    this.views.bPlanes = planes(b.bPtr, 4);
+    this.views.outPlanes = planes(b.outPtr, 4);
+    this.views.vectorPlanes = planes(b.vectorsPtr, 3);
+    this.views.rotatedPlanes = planes(b.rotatedPtr, 3);
     this.builds++;
     return true;
   }
@@ -76,7 +79,7 @@ export class BatchViews {
     this.refresh();
     return this.views.rotated;
   }
-  /** SoA planes [w, x, y, z] of a, each `capacity` floats. */
+  /** SoA planes [w, x, y, z] of a, each `capacity` floats, sharing memory with `a`. */
   get aPlanes() {
     this.refresh();
     return this.views.aPlanes;
