@@ -12,7 +12,7 @@ export PATH := $(CURDIR)/web/node_modules/.bin:$(CARGO_BIN):$(PATH)
 HOST ?= 127.0.0.1
 PORT ?= 5173
 
-.PHONY: setup pkg build serve test lint test-native test-wasm test-js test-e2e clean
+.PHONY: setup pkg build serve test lint test-native test-wasm test-js test-e2e bench clean
 
 setup:
 	@bash scripts/setup.sh
@@ -51,6 +51,14 @@ test-js: pkg
 
 test-e2e: pkg
 	node --test tests/e2e/
+
+# The benchmark (not part of `make test`): release build, native timings, then the browser run
+# (bench/run.mjs) writes bench/results.json and bench/results.md. About 5 minutes.
+bench: pkg
+	@echo "bench: cargo bench --bench native (release, native glam)"
+	@cargo bench --quiet --bench native -- --json bench/native.json
+	@echo "bench: node bench/run.mjs (headless Chromium)"
+	@node bench/run.mjs
 
 clean:
 	cargo clean

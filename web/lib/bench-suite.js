@@ -84,19 +84,21 @@ function interleaved32(buf) {
 }
 
 /**
- * `groups` sets of `count` planes of `n` floats, in one ArrayBuffer, with the planes'
+ * One set of `count` planes of `n` floats per entry of `bufs`, all in one ArrayBuffer, with the planes'
  * distances padded so that none is a multiple of 4 KiB (the same padding as QuaternionBatch:
  * on x86, loads from an address a multiple of 4 KiB away from a recent store wait for it).
- * Fills the first set from the interleaved `buf` (`count` numbers per item).
+ * Fills each set from its interleaved buffer (`count` numbers per item), if not null.
  */
-function planes32(buf, count, n, groups = 1) {
+function planes32(bufs, count, n) {
   const stride = n + ((80 - (n % 1024) + 1024) % 1024);
-  const memory = new Float32Array(stride * count * groups);
-  const sets = Array.from({ length: groups }, (_, g) => Array.from({ length: count }, (_, k) => memory.subarray((g * count + k) * stride, (g * count + k) * stride + n)));
-  if (buf) sets[0].forEach((p, k) => {
-    for (let i = 0; i < n; i++) p[i] = buf[count * i + k];
+  const memory = new Float32Array(stride * count * bufs.length);
+  return bufs.map((buf, g) => {
+    const set = Array.from({ length: count }, (_, k) => memory.subarray((g * count + k) * stride, (g * count + k) * stride + n));
+    if (buf) set.forEach((p, k) => {
+      for (let i = 0; i < n; i++) p[i] = buf[count * i + k];
+    });
+    return set;
   });
-  return sets;
 }
 
 function xyzw32(buf, n) {
@@ -251,8 +253,7 @@ function plainJs(kind, soa = false) {
     setup({ data }) {
       const { n, t } = data;
       if (kind === 'product' && soa) {
-        const [[aw, ax, ay, az], o] = planes32(data.a, 4, n, 2);
-        const [[bw, bx, by, bz]] = planes32(data.b, 4, n);
+        const [[aw, ax, ay, az], [bw, bx, by, bz], o] = planes32([data.a, data.b, null], 4, n);
         const [ow, ox, oy, oz] = o;
         return {
           run() {
@@ -275,7 +276,7 @@ function plainJs(kind, soa = false) {
         const m10 = 2 * (x * y + w * z), m11 = 1 - 2 * (x * x + z * z), m12 = 2 * (y * z - w * x);
         const m20 = 2 * (x * z - w * y), m21 = 2 * (y * z + w * x), m22 = 1 - 2 * (x * x + y * y);
         if (soa) {
-          const [[vx, vy, vz], o] = planes32(data.v, 3, n, 2);
+          const [[vx, vy, vz], o] = planes32([data.v, null], 3, n);
           const [ox, oy, oz] = o;
           return {
             run() {
@@ -678,8 +679,14 @@ export function runWorkload({ core, libs, views, kind, n, warmMs = 150, rounds =
       p.impl.run();
       runs++;
     }
-    const perRun = (now() - t0) / runs;
-    p.k = Math.max(1, Math.ceil(sampleMs / Math.max(perRun, 1e-3)));
+    // Calibrate: double the runs per sample until a sample lasts at least sampleMs.
+    p.k = 1;
+    for (;;) {
+      const t1 = now();
+      for (let k = 0; k < p.k; k++) p.impl.run();
+      if (now() - t1 >= sampleMs) break;
+      p.k *= 2;
+    }
   }
   for (let r = 0; r < rounds; r++) {
     for (const p of shuffle(live, rand)) {
@@ -700,10 +707,20 @@ export function runWorkload({ core, libs, views, kind, n, warmMs = 150, rounds =
     indices.forEach((i, j) => {
       const got = p.impl.read(i);
       const want = refs[j];
-      for (let c = 0; c < want.length; c++) {
-        const d = Math.abs(got[c] - want[c]);
-        maxDiff = Number.isNaN(d) ? Infinity : Math.max(maxDiff, d);
-      }
+      // Interpolated rotations are compared up to sign (q and -q are the same rotation:
+      // Quaternion.js negates the start instead of the end when a . b < 0).
+      const signs = kind === 'slerp' || kind === 'nlerp' ? [1, -1] : [1];
+      const diff = Math.min(
+        ...signs.map((sign) => {
+          let worst = 0;
+          for (let c = 0; c < want.length; c++) {
+            const d = Math.abs(sign * got[c] - want[c]);
+            worst = Number.isNaN(d) ? Infinity : Math.max(worst, d);
+          }
+          return worst;
+        }),
+      );
+      maxDiff = Math.max(maxDiff, diff);
     });
     p.impl.dispose?.();
     return {

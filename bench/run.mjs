@@ -1,0 +1,357 @@
+// `make bench`: the batch kernels against the JS libraries in headless Chromium, native glam,
+// the playground's scenes (one frame each), start-up, and the budgets of issue 5.
+// Writes bench/results.json (full data plus a `summary`) and bench/results.md (the table).
+//
+// Steps: a production build of the page with the benchmark page (vite build to a temporary
+// folder, served by vite preview); bench.html, which loads one WASM module and runs each
+// workload of web/lib/bench-suite.js on request; each scene of index.html for its first frame
+// and its frame times; the sizes of the .wasm and the JS; bench/native.json from
+// `cargo bench --bench native` (run by the Makefile first).
+// `node bench/run.mjs --quick` runs a much smaller version (for trying the script out).
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { execSync } from 'node:child_process';
+
+import { launchBrowser, loadVite, repoDir, startPreview, webDir, checkPackage } from '../tests/e2e/server.mjs';
+
+const quick = process.argv.includes('--quick');
+const benchDir = path.join(repoDir, 'bench');
+const say = (text) => console.log(`bench: ${text}`);
+
+const SIZES = quick ? [64, 4096] : [64, 4096, 1_000_000];
+const KINDS = ['product', 'rotate', 'slerp', 'nlerp', 'matrix'];
+const CROSSOVER_SIZES = [1, 2, 4, 8, 16, 32, 64, 128, 256, 1024];
+const CROSSOVER_PEERS = ['wasm-views', 'wasm-views-soa', 'js-plain', 'js-plain-soa', 'three-flat', 'three-objects', 'gl-matrix'];
+const BUDGET = { speedup: 5, overNative: 2, wasmGzip: 64_000, firstFrameMs: 200, frameP95Ms: 4 };
+
+const gzip = (buf) => zlib.gzipSync(buf, { level: 9 }).length;
+const fileSize = (file) => {
+  const buf = fs.readFileSync(file);
+  return { bytes: buf.length, gzip_bytes: gzip(buf) };
+};
+const median = (values) => {
+  const s = [...values].sort((a, b) => a - b);
+  return s[Math.floor(s.length / 2)];
+};
+const percentile = (values, p) => {
+  const s = [...values].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor(p * s.length))];
+};
+
+function machine() {
+  let model = 'unknown';
+  let mhz = null;
+  try {
+    const lscpu = execSync('lscpu', { encoding: 'utf8' });
+    model = lscpu.match(/Model name:\s*(.+)/)?.[1]?.trim() ?? model;
+  } catch {
+    /* no lscpu */
+  }
+  try {
+    const info = fs.readFileSync('/proc/cpuinfo', 'utf8');
+    mhz = Number(info.match(/cpu MHz\s*:\s*([\d.]+)/)?.[1]) || null;
+  } catch {
+    /* not Linux */
+  }
+  return { cpu: model, cores: os.cpus().length, mhz, memory_gib: Math.round(os.totalmem() / 2 ** 30), platform: `${os.type()} ${os.release()}`, node: process.version, load_average: os.loadavg() };
+}
+
+async function buildWithBenchPage(outDir) {
+  const vite = await loadVite();
+  await vite.build({
+    root: webDir,
+    configFile: path.join(webDir, 'vite.config.js'),
+    logLevel: 'warn',
+    clearScreen: false,
+    build: {
+      outDir,
+      emptyOutDir: true,
+      rollupOptions: { input: { main: path.join(webDir, 'index.html'), bench: path.join(webDir, 'bench.html') } },
+    },
+  });
+}
+
+/** The JS a visitor of index.html loads before the first frame: the entry and its preloads. */
+function startupJs(outDir) {
+  const html = fs.readFileSync(path.join(outDir, 'index.html'), 'utf8');
+  const files = [...html.matchAll(/(?:src|href)="\.\/(assets\/[^"]+\.js)"/g)].map((m) => m[1]);
+  const all = fs.readdirSync(path.join(outDir, 'assets')).filter((f) => f.endsWith('.js'));
+  const sizes = files.map((f) => ({ file: f, ...fileSize(path.join(outDir, f)) }));
+  const lazy = all.filter((f) => !files.includes(`assets/${f}`)).map((f) => ({ file: `assets/${f}`, ...fileSize(path.join(outDir, 'assets', f)) }));
+  const sum = (list, key) => list.reduce((s, x) => s + x[key], 0);
+  return { files: sizes, bytes: sum(sizes, 'bytes'), gzip_bytes: sum(sizes, 'gzip_bytes'), lazy_chunks: lazy };
+}
+
+async function openReady(browser, url, initScript) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', (err) => problems.push(err.message));
+  page.on('console', (msg) => msg.type() === 'error' && problems.push(msg.text()));
+  if (initScript) await page.addInitScript(initScript);
+  await page.goto(url, { waitUntil: 'load' });
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true', null, { timeout: 60_000 });
+  return { context, page, problems };
+}
+
+/** Records, in the page, the first animation frame after the app says it is ready. */
+function firstFrameProbe() {
+  window.__firstFrame = null;
+  const watch = new MutationObserver(() => {
+    if (document.documentElement?.dataset.ready !== 'true') return;
+    watch.disconnect();
+    const ready = performance.now();
+    requestAnimationFrame(() => {
+      window.__firstFrame = { ready_ms: ready, frame_ms: performance.now() };
+    });
+  });
+  // `document` exists when an init script runs; its <html> element may not yet.
+  watch.observe(document, { attributes: true, subtree: true, attributeFilter: ['data-ready'] });
+}
+
+async function sceneMeasurements(browser, url) {
+  const { context, page } = await openReady(browser, url);
+  const ids = await page.evaluate(() => window.__qp.scenes);
+  await context.close();
+  const scenes = {};
+  for (const id of ids) {
+    const loads = [];
+    for (let k = 0; k < (quick ? 1 : 3); k++) {
+      const { context: c, page: p, problems } = await openReady(browser, `${url}#${id}`, firstFrameProbe);
+      await p.waitForFunction(() => window.__firstFrame !== null, null, { timeout: 10_000 });
+      loads.push(await p.evaluate(() => window.__firstFrame));
+      if (problems.length) throw new Error(`#${id}: ${problems.join('; ')}`);
+      if (k === 0) {
+        // One frame (update + draw) of the scene: warm up, then 60 batches of 50 frames.
+        const times = await p.evaluate(
+          ({ batches, perBatch }) => {
+            const instance = window.__qp.instance;
+            const out = [];
+            for (let b = 0; b < batches; b++) {
+              const t0 = performance.now();
+              for (let i = 0; i < perBatch; i++) instance.frame();
+              out.push((performance.now() - t0) / perBatch);
+            }
+            return out.slice(6);
+          },
+          { batches: quick ? 16 : 66, perBatch: 50 },
+        );
+        scenes[id] = { frame_median_ms: median(times), frame_p95_ms: percentile(times, 0.95), frame_batches: times.length };
+      }
+      await c.close();
+    }
+    scenes[id].first_frame_ms = median(loads.map((l) => l.frame_ms));
+    scenes[id].ready_ms = median(loads.map((l) => l.ready_ms));
+    scenes[id].loads = loads.length;
+    say(`scene ${id}: first frame ${scenes[id].first_frame_ms.toFixed(1)} ms, frame median ${scenes[id].frame_median_ms.toFixed(3)} ms, p95 ${scenes[id].frame_p95_ms.toFixed(3)} ms`);
+  }
+  return scenes;
+}
+
+function nativeResults() {
+  const file = path.join(benchDir, 'native.json');
+  if (!fs.existsSync(file)) throw new Error(`${file} is missing: run \`cargo bench --bench native -- --json bench/native.json\` first (make bench does)`);
+  return JSON.parse(fs.readFileSync(file, 'utf8'));
+}
+
+const NATIVE_OF = { 'wasm-views': 'native-batch', 'wasm-views-soa': 'native-batch-soa' };
+
+/** The headline figures of one workload. */
+function headline(workload, native) {
+  const ok = workload.results.filter((r) => r.check.ok);
+  const best = (family) => ok.filter((r) => r.family === family).reduce((b, r) => (!b || r.ns_per_item.median < b.ns_per_item.median ? r : b), null);
+  const js = best('js');
+  const wasm = best('wasm');
+  const nativeId = NATIVE_OF[wasm?.id];
+  const nat = native.results.find((r) => r.kind === workload.kind && r.n === workload.n && r.id === nativeId);
+  return {
+    fastest_js: js && { id: js.id, label: js.label, ns: js.ns_per_item.median },
+    fastest_wasm: wasm && { id: wasm.id, label: wasm.label, ns: wasm.ns_per_item.median },
+    speedup_vs_fastest_js: js && wasm ? js.ns_per_item.median / wasm.ns_per_item.median : null,
+    native: nat && { id: nat.id, ns: nat.ns_per_item.median },
+    wasm_over_native: nat && wasm ? wasm.ns_per_item.median / nat.ns_per_item.median : null,
+  };
+}
+
+function budgetLine(name, value, limit, better) {
+  const pass = better === 'higher' ? value >= limit : value <= limit;
+  const factor = better === 'higher' ? value / limit : limit / value;
+  const margin = pass ? `meets it with ${((factor - 1) * 100).toFixed(0)} % to spare` : `misses by ${(1 / factor).toFixed(2)}x`;
+  return { name, value, limit, better, pass, margin };
+}
+
+const fmt = (x, digits = 2) => (x === null || x === undefined || Number.isNaN(x) ? 'n/a' : Number(x).toFixed(digits));
+
+function markdown(results) {
+  const { summary, budgets, machine: m, ceiling } = results;
+  const lines = [];
+  lines.push(`# Benchmark: batch kernels against the JS libraries`, '');
+  lines.push(`Run ${results.date} on ${m.cpu}, ${m.cores} cores at ${m.mhz ?? '?'} MHz, ${m.memory_gib} GiB, ${m.platform}; ${results.browser}; load average at the start ${m.load_average.map((x) => x.toFixed(1)).join(' ')} (the machine is shared, so absolute times are noisy: read the ratios, which come from one run with the peers interleaved).`, '');
+  lines.push('## Headline (summary)', '');
+  lines.push('| key | value |', '|---|---|');
+  for (const [k, v] of Object.entries(summary)) lines.push(`| \`${k}\` | ${typeof v === 'number' ? fmt(v, k.endsWith('bytes') ? 0 : 2) : v} |`);
+  lines.push('', '## Budgets', '');
+  lines.push('| budget | value | limit | result |', '|---|---|---|---|');
+  for (const b of budgets) lines.push(`| ${b.name} | ${fmt(b.value, b.name.includes('bytes') ? 0 : 2)} | ${b.better === 'higher' ? '>=' : '<='} ${b.limit} | ${b.pass ? 'PASS' : 'FAIL'}: ${b.margin} |`);
+  lines.push('', `Arithmetic ceiling (computed, not measured): ${ceiling.note}`, '');
+  lines.push('| workload | flops per item | ceiling ns per item |', '|---|---|---|');
+  for (const [k, c] of Object.entries(ceiling.per_item)) lines.push(`| ${k} | ${c.flops} | ${fmt(c.ns, 3)} |`);
+  lines.push('', '## Workloads', '');
+  lines.push('Speed-up = time of the fastest JS peer / time of this peer (higher is faster); ns per item is the median over rounds, spread p25-p75. "check" is the largest difference from the f64 reference.', '');
+  for (const w of results.workloads) {
+    const h = w.headline;
+    lines.push(`### ${w.kind}, N = ${w.n.toLocaleString('en')}`, '');
+    lines.push(`Fastest JS: ${h.fastest_js?.label ?? 'n/a'}; fastest WASM: ${h.fastest_wasm?.label ?? 'n/a'}, ${fmt(h.speedup_vs_fastest_js)}x the fastest JS${h.native ? `; native ${h.native.id} ${fmt(h.native.ns, 3)} ns, WASM/native ${fmt(h.wasm_over_native)}` : ''}.`, '');
+    lines.push('| peer | speed-up vs fastest JS | ns per item | spread | check |', '|---|---|---|---|---|');
+    const jsBest = h.fastest_js?.ns;
+    for (const r of [...w.results].sort((a, b) => a.ns_per_item.median - b.ns_per_item.median)) {
+      const s = r.ns_per_item;
+      lines.push(`| ${r.label} (${r.family}) | ${jsBest ? fmt(jsBest / s.median) : 'n/a'}x | ${fmt(s.median, 3)} | ${fmt(s.p25, 3)}-${fmt(s.p75, 3)} | ${r.check.ok ? 'ok' : 'FAILED'} ${r.check.max_diff.toExponential(1)} |`);
+    }
+    lines.push('');
+  }
+  lines.push('## One product per call, and where batching wins', '');
+  lines.push(`The smallest N at which one batch call through the views beats the fastest JS peer per item: **${results.crossover.batching_wins_from_n ?? 'not within the sizes tried'}**.`, '');
+  lines.push('| N | fastest WASM batch ns/item | fastest JS ns/item | WASM / JS |', '|---|---|---|---|');
+  for (const c of results.crossover.points) lines.push(`| ${c.n} | ${fmt(c.wasm_ns, 3)} (${c.wasm_id}) | ${fmt(c.js_ns, 3)} (${c.js_id}) | ${fmt(c.wasm_ns / c.js_ns)} |`);
+  lines.push('', '## Native (Rust, glam on SSE2)', '');
+  lines.push('| workload | N | variant | ns per item |', '|---|---|---|---|');
+  for (const r of results.native.results) lines.push(`| ${r.kind} | ${r.n.toLocaleString('en')} | ${r.id} | ${fmt(r.ns_per_item.median, 3)} |`);
+  lines.push('', '## Scenes (one frame = update + draw) and start-up', '');
+  lines.push('| scene | frame median ms | frame p95 ms | first frame ms after navigation |', '|---|---|---|---|');
+  for (const [id, s] of Object.entries(results.scenes)) lines.push(`| ${id} | ${fmt(s.frame_median_ms, 3)} | ${fmt(s.frame_p95_ms, 3)} | ${fmt(s.first_frame_ms, 1)} |`);
+  const st = results.startup;
+  lines.push('', `- .wasm: ${st.wasm.bytes} bytes, ${st.wasm.gzip_bytes} gzipped; wasm-bindgen JS glue ${st.glue.bytes} bytes, ${st.glue.gzip_bytes} gzipped.`);
+  lines.push(`- JS loaded before the first frame (built page): ${st.page_js.bytes} bytes, ${st.page_js.gzip_bytes} gzipped; the benchmark's peer libraries are lazy chunks (${st.page_js.lazy_chunks.length}), loaded only by the Benchmark scene.`);
+  lines.push(`- Compile ${fmt(st.compile_ms)} ms, instantiate ${fmt(st.instantiate_ms)} ms (bench page, WebAssembly.compile of the fetched bytes, then initSync).`);
+  return `${lines.join('\n')}\n`;
+}
+
+async function main() {
+  checkPackage();
+  const outDir = fs.mkdtempSync(path.join(os.tmpdir(), 'qp-bench-'));
+  say('building the page and the benchmark page (vite build)');
+  await buildWithBenchPage(outDir);
+  const preview = await startPreview(outDir);
+  const browser = await launchBrowser();
+  const m = machine();
+  try {
+    say(`benchmark page: ${preview.url}bench.html`);
+    const capacity = Math.max(...SIZES, ...CROSSOVER_SIZES);
+    const { context, page, problems } = await openReady(browser, `${preview.url}bench.html?capacity=${capacity}`);
+    page.setDefaultTimeout(0);
+    const startup = await page.evaluate(() => window.__bench.startup);
+    const browserVersion = `Chromium ${browser.version()}`;
+    const workloads = [];
+    const options = quick ? { warmMs: 30, rounds: 3, sampleMs: 2 } : { warmMs: 150, rounds: 11, sampleMs: 8 };
+    for (const n of SIZES) {
+      for (const kind of KINDS) {
+        const w = await page.evaluate((o) => window.__bench.run(o), { kind, n, ...options });
+        workloads.push(w);
+        const failed = w.results.filter((r) => !r.check.ok).map((r) => `${r.label} (off by ${r.check.max_diff})`);
+        say(`${kind} n=${n}: ${w.results.map((r) => `${r.id} ${r.ns_per_item.median.toFixed(2)}`).join(', ')}${failed.length ? `; FAILED CHECK: ${failed.join(', ')}` : ''}`);
+      }
+      if (n <= 4096) {
+        const w = await page.evaluate((o) => window.__bench.run(o), { kind: 'product-per-call', n, ...options });
+        workloads.push(w);
+        say(`product-per-call n=${n}: ${w.results.map((r) => `${r.id} ${r.ns_per_item.median.toFixed(1)}`).join(', ')}`);
+      }
+    }
+    const points = [];
+    for (const n of CROSSOVER_SIZES) {
+      const w = await page.evaluate((o) => window.__bench.run(o), { kind: 'product', n, only: CROSSOVER_PEERS, ...options, warmMs: quick ? 20 : 80, rounds: quick ? 3 : 7 });
+      const ok = w.results.filter((r) => r.check.ok);
+      const best = (family) => ok.filter((r) => r.family === family).reduce((b, r) => (!b || r.ns_per_item.median < b.ns_per_item.median ? r : b), null);
+      const [wasm, js] = [best('wasm'), best('js')];
+      points.push({ n, wasm_id: wasm.id, wasm_ns: wasm.ns_per_item.median, js_id: js.id, js_ns: js.ns_per_item.median });
+    }
+    const wins = points.find((p, i) => points.slice(i).every((q) => q.wasm_ns < q.js_ns));
+    if (problems.length) throw new Error(`the benchmark page reported errors: ${problems.join('; ')}`);
+    await context.close();
+
+    say('scenes: first frame and frame times');
+    const scenes = await sceneMeasurements(browser, preview.url);
+    const native = nativeResults();
+    for (const w of workloads) w.headline = headline(w, native);
+
+    const wasmFile = path.join(webDir, 'pkg', 'quaternion_playground_bg.wasm');
+    const start = {
+      wasm: fileSize(wasmFile),
+      glue: fileSize(path.join(webDir, 'pkg', 'quaternion_playground.js')),
+      page_js: startupJs(outDir),
+      compile_ms: startup.compile_ms,
+      instantiate_ms: startup.instantiate_ms,
+    };
+    const at = (kind, n) => workloads.find((w) => w.kind === kind && w.n === n)?.headline;
+    const p4096 = at('product', 4096);
+    const r4096 = at('rotate', 4096);
+    const worstFrame = Object.entries(scenes).reduce((worst, [id, s]) => (!worst || s.frame_p95_ms > worst[1].frame_p95_ms ? [id, s] : worst), null);
+    const worstFirst = Object.entries(scenes).reduce((worst, [id, s]) => (!worst || s.first_frame_ms > worst[1].first_frame_ms ? [id, s] : worst), null);
+    const summary = {
+      product_4096_speedup_vs_fastest_js: p4096.speedup_vs_fastest_js,
+      rotate_4096_speedup_vs_fastest_js: r4096.speedup_vs_fastest_js,
+      product_4096_wasm_over_native: p4096.wasm_over_native,
+      rotate_4096_wasm_over_native: r4096.wasm_over_native,
+      wasm_gzip_bytes: start.wasm.gzip_bytes,
+      first_frame_ms: worstFirst[1].first_frame_ms,
+      frame_p95_ms_worst_scene: worstFrame[1].frame_p95_ms,
+      fastest_js_peer: p4096.fastest_js.id,
+    };
+    const ghz = (m.mhz ?? 2600) / 1000;
+    // Zen cores have 2 FP multiply and 2 FP add pipes, 128 bits (4 f32 lanes) each.
+    const flopsPerNs = 4 * 4 * ghz;
+    const ceiling = {
+      note: `16 flops per cycle (4 SIMD instructions of 4 f32 lanes: the 2 multiply and 2 add pipes of a Zen core) at ${ghz.toFixed(2)} GHz = ${flopsPerNs.toFixed(1)} flops per ns, on one core; memory traffic ignored.`,
+      per_item: {
+        'product (16 mul + 12 add)': { flops: 28, ns: 28 / flopsPerNs },
+        'rotate by R_q (9 mul + 6 add)': { flops: 15, ns: 15 / flopsPerNs },
+      },
+    };
+    const budgets = [
+      budgetLine('product N=4096: speed-up vs the fastest JS peer', summary.product_4096_speedup_vs_fastest_js, BUDGET.speedup, 'higher'),
+      budgetLine('rotate N=4096: speed-up vs the fastest JS peer', summary.rotate_4096_speedup_vs_fastest_js, BUDGET.speedup, 'higher'),
+      budgetLine('product N=4096: WASM time / native glam time', summary.product_4096_wasm_over_native, BUDGET.overNative, 'lower'),
+      budgetLine('rotate N=4096: WASM time / native glam time', summary.rotate_4096_wasm_over_native, BUDGET.overNative, 'lower'),
+      budgetLine('playground .wasm gzipped, bytes', summary.wasm_gzip_bytes, BUDGET.wasmGzip, 'lower'),
+      budgetLine(`first frame after navigation, ms (worst scene: ${worstFirst[0]})`, summary.first_frame_ms, BUDGET.firstFrameMs, 'lower'),
+      ...Object.entries(scenes).map(([id, s]) => budgetLine(`frame p95 of ${id}, ms`, s.frame_p95_ms, BUDGET.frameP95Ms, 'lower')),
+    ];
+    const results = {
+      date: new Date().toISOString(),
+      quick,
+      machine: m,
+      browser: browserVersion,
+      method:
+        'One WASM module per page (bench.html of a production build, served by vite preview). Every peer gets the same f32 data in its own format; warm-up of 150 ms per peer (past V8 tiering); 11 rounds with the peers in a shuffled order, each sample at least 8 ms of whole-batch runs; median and quartiles per item; each peer checked against the f64 scalar API afterwards (failed peers excluded from "fastest"). Native: bench/native.rs, the same method with std::time.',
+      summary,
+      budgets,
+      ceiling,
+      workloads,
+      crossover: { peers: CROSSOVER_PEERS, points, batching_wins_from_n: wins?.n ?? null },
+      native,
+      scenes,
+      startup: start,
+    };
+    const failedChecks = workloads.flatMap((w) => w.results.filter((r) => !r.check.ok && r.family === 'wasm').map((r) => `${w.kind} n=${w.n} ${r.label}`));
+    fs.writeFileSync(path.join(benchDir, 'results.json'), `${JSON.stringify(results, null, 2)}\n`);
+    fs.writeFileSync(path.join(benchDir, 'results.md'), markdown(results));
+    say('wrote bench/results.json and bench/results.md');
+    for (const [k, v] of Object.entries(summary)) say(`summary ${k} = ${typeof v === 'number' ? v.toFixed(3) : v}`);
+    for (const b of budgets) say(`budget ${b.pass ? 'PASS' : 'FAIL'} ${b.name}: ${typeof b.value === 'number' ? b.value.toFixed(2) : b.value} (limit ${b.limit}): ${b.margin}`);
+    if (failedChecks.length) {
+      console.error(`bench: a WASM kernel gave wrong results: ${failedChecks.join(', ')}`);
+      process.exitCode = 1;
+    }
+  } finally {
+    await browser.close().catch(() => {});
+    await preview.close().catch(() => {});
+    fs.rmSync(outDir, { recursive: true, force: true });
+  }
+}
+
+main().catch((err) => {
+  console.error(err);
+  process.exit(1);
+});
