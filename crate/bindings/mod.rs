@@ -19,6 +19,7 @@ pub mod algebra;
 mod api;
 pub mod axis_angle;
 pub mod batch;
+pub mod benchmark;
 pub mod complex_plane;
 pub mod conventions;
 pub mod gimbal;
@@ -36,6 +37,7 @@ pub use batch::{
     batch_hamilton_product, batch_nlerp, batch_rotate, batch_rotation_matrices, batch_slerp,
     wasm_memory, QuaternionBatch,
 };
+pub use benchmark::BenchmarkScene;
 pub use complex_plane::ComplexPlaneScene;
 pub use conventions::ConventionsScene;
 pub use gimbal::GimbalScene;

@@ -4,6 +4,7 @@
 //! classes in [`crate::bindings`] wrap these for JavaScript.
 pub mod algebra;
 pub mod axis_angle;
+pub mod benchmark;
 pub mod complex_plane;
 pub mod gimbal;
 

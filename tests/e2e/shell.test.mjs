@@ -53,7 +53,7 @@ const percentile = (values, p) => {
 
 describe('every scene', () => {
   test('the scene list is in the lecture order and has its own address per scene', () => {
-    assert.deepEqual(scenes, ['complex', 'algebra', 'axis-angle', 'conventions', 'slerp', 'gimbal', 'pros-cons'], 'the seven scenes of the lecture, in its order');
+    assert.deepEqual(scenes, ['complex', 'algebra', 'axis-angle', 'conventions', 'slerp', 'gimbal', 'pros-cons', 'benchmark'], 'the seven scenes of the lecture, in its order, then the benchmark');
     assert.equal(new Set(scenes).size, scenes.length, `scene ids must be unique: ${scenes}`);
   });
 

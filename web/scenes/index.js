@@ -8,5 +8,7 @@ import conventions from './conventions.js';
 import slerp from './slerp.js';
 import gimbal from './gimbal.js';
 import prosCons from './pros-cons.js';
+import benchmark from './benchmark.js';
 
-export const SCENES = [complex, algebra, axisAngle, conventions, slerp, gimbal, prosCons];
+// The benchmark is not part of the lecture: it comes last.
+export const SCENES = [complex, algebra, axisAngle, conventions, slerp, gimbal, prosCons, benchmark];
