@@ -2,8 +2,8 @@
 // the playground's scenes (one frame each), start-up, and the budgets of issue 5.
 // Writes bench/results.json (full data plus a `summary`) and bench/results.md (the table).
 //
-// Steps: a production build of the page with the benchmark page (vite build to a temporary
-// folder, served by vite preview); bench.html, which loads one WASM module and runs each
+// Steps: production builds of the page, alone and with the benchmark page (vite build to
+// temporary folders, served by vite preview); bench.html, which loads one WASM module and runs each
 // workload of web/lib/bench-suite.js on request; each scene of index.html for its first frame
 // and its frame times; the sizes of the .wasm and the JS; bench/native.json from
 // `cargo bench --bench native` (run by the Makefile first).
@@ -14,7 +14,7 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import { execSync } from 'node:child_process';
 
-import { launchBrowser, loadVite, repoDir, startPreview, webDir, checkPackage } from '../tests/e2e/server.mjs';
+import { buildDist, launchBrowser, loadVite, repoDir, startPreview, webDir, checkPackage } from '../tests/e2e/server.mjs';
 
 const quick = process.argv.includes('--quick');
 const benchDir = path.join(repoDir, 'bench');
@@ -231,10 +231,15 @@ function markdown(results) {
 
 async function main() {
   checkPackage();
+  // Two builds: the playground as `make build` makes it (for its sizes, first frames and
+  // frames), and one with the benchmark page as a second entry (which changes the chunking).
   const outDir = fs.mkdtempSync(path.join(os.tmpdir(), 'qp-bench-'));
-  say('building the page and the benchmark page (vite build)');
+  const pageDir = fs.mkdtempSync(path.join(os.tmpdir(), 'qp-page-'));
+  say('building the page (vite build) and the page with the benchmark page');
+  await buildDist(pageDir);
   await buildWithBenchPage(outDir);
   const preview = await startPreview(outDir);
+  const pagePreview = await startPreview(pageDir);
   const browser = await launchBrowser();
   const m = machine();
   try {
@@ -272,7 +277,7 @@ async function main() {
     await context.close();
 
     say('scenes: first frame and frame times');
-    const scenes = await sceneMeasurements(browser, preview.url);
+    const scenes = await sceneMeasurements(browser, pagePreview.url);
     const native = nativeResults();
     for (const w of workloads) w.headline = headline(w, native);
 
@@ -280,7 +285,7 @@ async function main() {
     const start = {
       wasm: fileSize(wasmFile),
       glue: fileSize(path.join(webDir, 'pkg', 'quaternion_playground.js')),
-      page_js: startupJs(outDir),
+      page_js: startupJs(pageDir),
       compile_ms: startup.compile_ms,
       instantiate_ms: startup.instantiate_ms,
     };
@@ -347,7 +352,9 @@ async function main() {
   } finally {
     await browser.close().catch(() => {});
     await preview.close().catch(() => {});
+    await pagePreview.close().catch(() => {});
     fs.rmSync(outDir, { recursive: true, force: true });
+    fs.rmSync(pageDir, { recursive: true, force: true });
   }
 }
 
