@@ -7,7 +7,8 @@
 // workload of web/lib/bench-suite.js on request; each scene of index.html for its first frame
 // and its frame times; the sizes of the .wasm and the JS; bench/native.json from
 // `cargo bench --bench native` (run by the Makefile first).
-// `node bench/run.mjs --quick` runs a much smaller version (for trying the script out).
+// `node bench/run.mjs --quick` runs a much smaller version (for trying the script out);
+// `--readme-only` re-renders the tables from the last bench/results.json.
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -229,6 +230,43 @@ function markdown(results) {
   return `${lines.join('\n')}\n`;
 }
 
+/**
+ * Puts the latest headline tables between the README's `<!-- bench:begin -->` and
+ * `<!-- bench:end -->` markers (the machine, the summary, the budgets, product and rotate at
+ * N = 4096, and where batching wins); the full tables are in bench/results.md.
+ */
+function updateReadme(results) {
+  const file = path.join(repoDir, 'README.md');
+  const text = fs.readFileSync(file, 'utf8');
+  const begin = '<!-- bench:begin -->';
+  const end = '<!-- bench:end -->';
+  if (!text.includes(begin) || !text.includes(end)) return;
+  const md = markdown(results).split('\n');
+  const section = (title) => {
+    const start = md.findIndex((l) => l === title);
+    if (start < 0) return [];
+    const stop = md.findIndex((l, i) => i > start && /^#{2,3} /.test(l));
+    return md.slice(start + 1, stop < 0 ? md.length : stop);
+  };
+  const body = [
+    md[2],
+    '',
+    '#### Summary',
+    ...section('## Headline (summary)'),
+    '#### Budgets',
+    ...section('## Budgets'),
+    '#### Hamilton product, N = 4096',
+    ...section('### product, N = 4,096'),
+    '#### Rotate N vectors, N = 4096',
+    ...section('### rotate, N = 4,096'),
+    '#### One product per call, and where batching wins',
+    ...section('## One product per call, and where batching wins'),
+  ].join('\n');
+  const out = `${text.slice(0, text.indexOf(begin) + begin.length)}\n${body.trim()}\n${text.slice(text.indexOf(end))}`;
+  fs.writeFileSync(file, out);
+  say('updated the latest results in README.md');
+}
+
 async function main() {
   checkPackage();
   // Two builds: the playground as `make build` makes it (for its sizes, first frames and
@@ -343,6 +381,7 @@ async function main() {
     fs.writeFileSync(path.join(benchDir, 'results.json'), `${JSON.stringify(results, null, 2)}\n`);
     fs.writeFileSync(path.join(benchDir, 'results.md'), markdown(results));
     say('wrote bench/results.json and bench/results.md');
+    if (!quick) updateReadme(results);
     for (const [k, v] of Object.entries(summary)) say(`summary ${k} = ${typeof v === 'number' ? v.toFixed(3) : v}`);
     for (const b of budgets) say(`budget ${b.pass ? 'PASS' : 'FAIL'} ${b.name}: ${typeof b.value === 'number' ? b.value.toFixed(2) : b.value} (limit ${b.limit}): ${b.margin}`);
     if (failedChecks.length) {
@@ -358,7 +397,12 @@ async function main() {
   }
 }
 
-main().catch((err) => {
+if (process.argv.includes('--readme-only')) {
+  // Re-render bench/results.md and the README's tables from the last bench/results.json.
+  const results = JSON.parse(fs.readFileSync(path.join(benchDir, 'results.json'), 'utf8'));
+  fs.writeFileSync(path.join(benchDir, 'results.md'), markdown(results));
+  updateReadme(results);
+} else main().catch((err) => {
   console.error(err);
   process.exit(1);
 });
