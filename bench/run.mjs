@@ -69,7 +69,8 @@ async function buildWithBenchPage(outDir) {
     build: {
       outDir,
       emptyOutDir: true,
-      rollupOptions: { input: { main: path.join(webDir, 'index.html'), bench: path.join(webDir, 'bench.html') } },
+      // Added to the inputs of vite.config.js (merged).
+      rolldownOptions: { input: { bench: path.join(webDir, 'bench.html') } },
     },
   });
 }

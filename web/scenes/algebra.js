@@ -6,14 +6,20 @@ import { el, errorText, setText } from '../lib/dom.js';
 import { numberField, button } from '../lib/fields.js';
 import { attachScene } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
-import { fmt, formatQuaternion, formatVector, orderLabel } from '../lib/format.js';
+import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber, texMatrix } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { componentNames, componentOrder, digitsFor, minusSign, texQuaternion } from '../lib/algebra-tex.js';
+import { numbers } from '../lib/state.js';
 
 const NAMES = ['w', 'x', 'y', 'z'];
 const BASIS = ['1', 'i', 'j', 'k'];
 const SLIDER = { min: -3, max: 3, step: 0.1 };
+
+/** What Reset shows (the Rust default). */
+const DEFAULTS = { p: [1, 1, 2, 0], q: [2, 0, 1, 1] };
+/** Any finite component is accepted by the link; the core refuses a product that overflows. */
+const ANY_FINITE = { min: -Number.MAX_VALUE, max: Number.MAX_VALUE };
 
 const PRESETS = [
   ['ij', 'ij = k'],
@@ -29,7 +35,13 @@ export default {
   id: 'algebra',
   title: 'Quaternion algebra',
   summary: 'p + q, pq \u2260 qp, the matrix P, conjugate, norm and inverse',
+  /** The link parameters (README, "Links"): p and q as w,x,y,z (either may be 0). */
+  params: {
+    p: numbers(4, DEFAULTS.p, ANY_FINITE),
+    q: numbers(4, DEFAULTS.q, ANY_FINITE),
+  },
   mount(root, { core, settings }) {
+    const { fmt, formatQuaternion, formatVector, orderLabel } = createFormat(settings);
     const ui = sceneLayout(root, {
       title: 'Quaternion algebra',
       intro:
@@ -38,7 +50,7 @@ export default {
         'Bar chart of the four components w (grey), x (red), y (green) and z (blue) of p, q, pq and qp, in four labelled groups with a number on each bar; a star and a dashed outline mark the components where pq and qp differ.',
     });
     const stage = ui.canvasBox.parentElement;
-    const { scene, fit } = attachScene(ui, core.AlgebraScene);
+    const { scene, fit } = attachScene(ui, core.AlgebraScene, settings);
     scene.setComponentOrder(settings.get().order);
     const showMessage = (text) => setText(ui.message, text);
 
@@ -114,7 +126,7 @@ export default {
     function orderEditors() {
       for (const which of ['p', 'q']) {
         const { rows, box } = editors[which];
-        for (const i of componentOrder()) box.append(rows[i].element);
+        for (const i of componentOrder(settings.get().order)) box.append(rows[i].element);
       }
     }
 
@@ -187,11 +199,11 @@ export default {
       basisText,
     );
 
-    const inverseFormula = el('div', { class: 'alg-formula', 'aria-label': 'Conjugate, norm and inverse of q with the current numbers' });
+    const inverseFormula = el('div', { class: 'alg-formula', role: 'group', 'aria-label': 'Conjugate, norm and inverse of q with the current numbers' });
     const inverseNote = el('p', { class: 'alg-note', role: 'status', dataset: { readout: 'inverse message' } });
     const inversePanel = el('section', { class: 'alg-panel', 'aria-label': 'Conjugate, norm and inverse of q' }, el('h3', {}, 'Conjugate, norm and inverse of q'), inverseFormula, inverseNote);
 
-    const realFormula = el('div', { class: 'alg-formula', 'aria-label': 'Real numbers and vectors as quaternions with the current numbers' });
+    const realFormula = el('div', { class: 'alg-formula', role: 'group', 'aria-label': 'Real numbers and vectors as quaternions with the current numbers' });
     const realPanel = el(
       'section',
       { class: 'alg-panel alg-wide', 'aria-label': 'Real numbers and vectors as quaternions' },
@@ -210,7 +222,7 @@ export default {
         'tr',
         {},
         el('th', { scope: 'row' }, name),
-        componentOrder().map((i) => el('td', { class: differs?.[i] ? 'mark-diff' : null, dataset: { component: NAMES[i] } }, fmt(values[i]))),
+        componentOrder(settings.get().order).map((i) => el('td', { class: differs?.[i] ? 'mark-diff' : null, dataset: { component: NAMES[i] } }, fmt(values[i]))),
       );
     }
 
@@ -257,7 +269,7 @@ export default {
       );
 
       // Side by side.
-      const names = componentNames();
+      const names = componentNames(settings.get().order);
       compare.replaceChildren(
         el('caption', {}, `Components in the order ${orderLabel()}; * marks where pq and qp differ`),
         el('thead', {}, el('tr', {}, el('th', { scope: 'col' }, ''), names.map((n) => el('th', { scope: 'col' }, n)))),
@@ -289,12 +301,12 @@ export default {
       // Conjugate, norm, inverse.
       const dq = digitsFor([...conj, norm2]);
       const lines = [
-        `q^* = ${texQuaternion(conj, dq)}`,
+        `q^* = ${texQuaternion(conj, dq, settings.get().order)}`,
         `|q| = \\sqrt{q_0^2 + q_1^2 + q_2^2 + q_3^2} = ${texNumber(norm, digitsFor([norm]))}`,
-        `q^{-1} = \\frac{q^*}{|q|^2} = \\frac{${texQuaternion(conj, dq)}}{${texNumber(norm2, dq)}}`,
+        `q^{-1} = \\frac{q^*}{|q|^2} = \\frac{${texQuaternion(conj, dq, settings.get().order)}}{${texNumber(norm2, dq)}}`,
       ];
       if (inverse) {
-        lines.push(`q^{-1} = ${texQuaternion(inverse, digitsFor(inverse))}`, `q\\,q^{-1} = ${texQuaternion(check, digitsFor(check))} = 1`);
+        lines.push(`q^{-1} = ${texQuaternion(inverse, digitsFor(inverse), settings.get().order)}`, `q\\,q^{-1} = ${texQuaternion(check, digitsFor(check), settings.get().order)} = 1`);
       } else {
         lines.push(`\\text{has no value: } |q|^2 = 0`);
       }
@@ -306,7 +318,7 @@ export default {
       const dr = digitsFor([...p, ...q, ...pure, ...sq]);
       renderFormula(
         realFormula,
-        `\\begin{gathered} u\\,u' = (0, ${texVector(p, dr)})\\,(0, ${texVector(q, dr)}) = (-u \\cdot u',\\ u \\times u') \\\\ u\\,u' = ${texQuaternion(pure, dr)} \\\\ s\\,q = (${texNumber(p[0], dr)}, 0, 0, 0)\\,q = ${texQuaternion(sq, dr)} = q\\,s \\end{gathered}`,
+        `\\begin{gathered} u\\,u' = (0, ${texVector(p, dr)})\\,(0, ${texVector(q, dr)}) = (-u \\cdot u',\\ u \\times u') \\\\ u\\,u' = ${texQuaternion(pure, dr, settings.get().order)} \\\\ s\\,q = (${texNumber(p[0], dr)}, 0, 0, 0)\\,q = ${texQuaternion(sq, dr, settings.get().order)} = q\\,s \\end{gathered}`,
       );
 
       // The live readout.
@@ -330,7 +342,7 @@ export default {
       .join(', ')})`;
 
     const unsubscribe = settings.subscribe((s) => {
-      scene.setEmphasis(emphasis());
+      scene.setEmphasis(emphasis(settings.get()));
       scene.setComponentOrder(s.order);
       orderEditors();
       refresh();
@@ -342,6 +354,33 @@ export default {
     return {
       /** One draw of the chart, for measuring the frame time (the scene has no animation). */
       frame: () => scene.frame(),
+      /** The state for a link (see `params`): the numbers exactly as the core holds them. */
+      getState: () => ({ p: Array.from(scene.p()), q: Array.from(scene.q()) }),
+      /** Shows a state read from a link; returns messages for the parts the core refused. */
+      setState(state) {
+        const messages = [];
+        scene.reset(); // the defaults first, so that the same state always gives the same result
+        for (const [which, set] of [
+          ['p', (v) => scene.setP(v[0], v[1], v[2], v[3])],
+          ['q', (v) => scene.setQ(v[0], v[1], v[2], v[3])],
+        ]) {
+          try {
+            set(state[which]);
+          } catch (err) {
+            messages.push(`${which}: ${errorText(err)}; the default is used`);
+            set(DEFAULTS[which]);
+          }
+        }
+        afterStateChange(); // fields and sliders show p and q, messages cleared, redrawn
+        // The fields show a link's values with all their digits (presets are short anyway).
+        for (const [which, values] of [
+          ['p', scene.p()],
+          ['q', scene.q()],
+        ]) {
+          editors[which].rows.forEach((row, i) => row.field.set(values[i], 12));
+        }
+        return messages;
+      },
       unmount() {
         unsubscribe();
         fit.destroy();

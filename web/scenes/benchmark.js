@@ -9,6 +9,8 @@ import { button } from '../lib/fields.js';
 import { attachScene } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { renderFormula } from '../lib/formula.js';
+import { emphasis } from '../lib/settings.js';
+import { choice } from '../lib/state.js';
 
 const SIZES = [64, 4096, 65536];
 const WORKLOADS = [
@@ -22,14 +24,18 @@ export default {
   id: 'benchmark',
   title: 'Benchmark',
   summary: 'WASM batch kernels against gl-matrix, three.js and plain JS, in this browser',
-  mount(root, { core }) {
+  /** Link parameters (lib/state.js): the N chosen. A link never starts a run by itself. */
+  params: {
+    n: choice(SIZES.map(String), '4096', { label: 'N, items per call' }),
+  },
+  mount(root, { core, settings }) {
     const ui = sceneLayout(root, {
       title: 'Benchmark: WebAssembly against the JS libraries',
       intro:
         'Why WebAssembly? Measure it here. Each bar is one way to compute the same N products or rotations: the core’s f32 batch kernels (amber; SIMD, data in WASM memory) or a JavaScript library (blue). Longer is faster; the number is the time per item and the speed-up against the fastest JS library. Every result is checked against the exact f64 formulas; a wrong one would be red.',
       canvasLabel: 'Horizontal bar chart: for each workload, one bar per implementation, as long as its speed relative to the fastest, with its time per item in nanoseconds and its speed-up against the fastest JavaScript library.',
     });
-    const { scene, fit } = attachScene(ui, core.BenchmarkScene);
+    const { scene, fit } = attachScene(ui, core.BenchmarkScene, settings);
     renderFormula(ui.formula, String.raw`\text{speed-up} = \frac{t_{\text{fastest JS}}}{t}, \qquad pq:\ 16\times,\ 12+`);
 
     let size = 4096;
@@ -137,6 +143,10 @@ export default {
 
     pending();
     for (const input of sizeGroup.querySelectorAll('input')) input.addEventListener('change', () => !running && pending());
+    const unsubscribe = settings.subscribe((s) => {
+      scene.setEmphasis(emphasis(s));
+      scene.draw();
+    });
 
     return {
       /** One draw of the chart, for measuring the frame time (the chart does not animate). */
@@ -145,8 +155,20 @@ export default {
       get results() {
         return lastResults;
       },
+      /** The state for a link: the N chosen. */
+      getState: () => ({ n: String(size) }),
+      /** Shows a state read from a link: selects its N (the chart is cleared; nothing runs). */
+      setState(state) {
+        const n = Number(state.n);
+        if (!SIZES.includes(n) || running) return running ? ['a comparison is running; N stays'] : [];
+        size = n;
+        for (const input of sizeGroup.querySelectorAll('input')) input.checked = Number(input.value) === n;
+        pending();
+        return [];
+      },
       unmount() {
         cancelled = true;
+        unsubscribe();
         fit.destroy();
         scene.free();
         views?.free();

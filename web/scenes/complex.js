@@ -1,14 +1,15 @@
 // Scene 1, complex numbers: z = a + bi as a 2D vector; the four operations of the lecture as
 // arrows on the complex plane, and multiplication as rotation (the angles add, the lengths
 // multiply). Every number comes from the WASM core's ComplexPlaneScene.
-import { el, errorText, setText } from '../lib/dom.js';
+import { el, errorText, setText, isFocused } from '../lib/dom.js';
 import { numberField, button } from '../lib/fields.js';
 import { attachScene, onDrag } from '../lib/canvas.js';
 import { sceneLayout, readoutRow } from '../lib/layout.js';
-import { fmt, formatAngle, formatComplex, toUnit } from '../lib/format.js';
+import { createFormat } from '../lib/format.js';
 import { renderFormula } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { formatPair, texComplex, texParenComplex, texShort, texTerm } from '../lib/complex-format.js';
+import { number, numbers, choice, flag } from '../lib/state.js';
 
 /** The results that can be shown or hidden, in the lecture's order (names as in setShown). */
 const RESULTS = [
@@ -32,11 +33,38 @@ const superscript = (n) => String(n).replace(/\d/g, (d) => SUPERSCRIPT[d]);
 
 const KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
 
+/** What Reset shows (the Rust default): z1 = 2 + i, z2 = -1 + i, every result shown, z1 selected. */
+const DEFAULTS = { z1: [2, 1], z2: [-1, 1] };
+/** Any finite part is accepted by the link; the core refuses what overflows (|z1|^2 > 1e308). */
+const ANY_FINITE = { min: -Number.MAX_VALUE, max: Number.MAX_VALUE };
+/** Most presses of "Multiply z1 by i" a link replays. */
+const MAX_TURNS = 10000;
+
+/** `z (-i)^turns`: the point that `turns` quarter turns take to z (exact: swaps and signs). */
+function turnBack([re, im], turns) {
+  let z = [re, im];
+  for (let k = 0; k < turns % 4; k += 1) z = [z[1], -z[0]];
+  return z;
+}
+
 export default {
   id: 'complex',
   title: 'Complex numbers',
   summary: 'z = a + bi is a 2D vector; multiplying turns it',
+  /**
+   * The link parameters (README, "Links"): z1 and z2 as re,im (z1 as shown, after its turns);
+   * `turns`, how often "Multiply z1 by i" was pressed since z1 was last set (the readout's i^n);
+   * the point the arrow keys move; whether each result is drawn.
+   */
+  params: {
+    z1: numbers(2, DEFAULTS.z1, ANY_FINITE),
+    z2: numbers(2, DEFAULTS.z2, ANY_FINITE),
+    turns: number(0, { min: 0, max: MAX_TURNS, integer: true }),
+    selected: choice(['z1', 'z2'], 'z1'),
+    ...Object.fromEntries(RESULTS.map(({ name }) => [name, flag(true)])),
+  },
   mount(root, { core, settings }) {
+    const { fmt, formatAngle, formatComplex, toUnit } = createFormat(settings);
     const ui = sceneLayout(root, {
       title: 'Complex numbers',
       intro:
@@ -45,7 +73,7 @@ export default {
         'The complex plane: real axis Re to the right, imaginary axis Im up, the unit circle, and arrows from the origin to z1 and z2 and to their sum, difference, product, quotient and the conjugate of z1, each labelled. Drag a point to move it; with the picture focused, the arrow keys move the selected point (Shift: ten times further), 1 and 2 select z1 or z2, and i multiplies z1 by i.',
     });
     ui.canvas.classList.add('complex-canvas');
-    const { scene, fit } = attachScene(ui, core.ComplexPlaneScene);
+    const { scene, fit } = attachScene(ui, core.ComplexPlaneScene, settings);
     const showMessage = (text) => setText(ui.message, text);
 
     // Typed parts of z1 and z2: a bad value keeps the last good point (the core refuses it).
@@ -196,7 +224,7 @@ export default {
       setText(out['z1 / z2'], r.quotient ? c(r.quotient) : `undefined: ${r.quotientError}`);
       setText(out['z1*'], `${c(r.conjugate)} (z1 mirrored in the real axis)`);
       setText(out['z1 z1*'], `(${c(r.z1)})(${c(r.conjugate)}) = ${c(r.z1z1Conjugate)} = |z1|² = ${fmt(r.abs1Squared)}, a real number`);
-      setText(out['i²'], `i² = (0, 1)(0, 1) = ${formatPair(r.iSquared)} = ${fmt(r.iSquared[0])}`);
+      setText(out['i²'], `i² = (0, 1)(0, 1) = ${formatPair(r.iSquared, fmt)} = ${fmt(r.iSquared[0])}`);
       if (r.turns > 0) {
         const n = superscript(r.turns);
         setText(out['times i'], `z1 = (${c(r.before)}) × i${n}, and i${n} = ${c(r.iPower)}: turned by ${angle(r.turnAngle)}, length unchanged`);
@@ -250,7 +278,7 @@ export default {
       const values = { 'z1-re': r.z1[0], 'z1-im': r.z1[1], 'z2-re': r.z2[0], 'z2-im': r.z2[1] };
       for (const [name, field] of Object.entries(fields)) {
         // Never rewrite the field being typed in ("1." would become "1").
-        if (document.activeElement !== field.input) field.set(values[name], 6);
+        if (!isFocused(field.input)) field.set(values[name], 6);
       }
       radios.forEach((radio, i) => {
         radio.checked = r.selected === i + 1;
@@ -343,7 +371,7 @@ export default {
     ui.canvas.addEventListener('keydown', keydown);
 
     const unsubscribe = settings.subscribe(() => {
-      scene.setEmphasis(emphasis());
+      scene.setEmphasis(emphasis(settings.get()));
       refresh();
     });
     refresh();
@@ -351,6 +379,60 @@ export default {
     return {
       /** One draw of the current state, for measuring the frame time (allocates nothing kept). */
       frame: () => scene.draw(),
+      /** The state for a link (see `params`): the numbers exactly as the core holds them. */
+      getState() {
+        const r = scene.readouts();
+        return {
+          z1: Array.from(r.z1),
+          z2: Array.from(r.z2),
+          turns: r.turns,
+          selected: `z${r.selected}`,
+          ...Object.fromEntries(RESULTS.map(({ name }) => [name, Boolean(r.shown[name])])),
+        };
+      },
+      /** Shows a state read from a link; returns messages for the parts the core refused. */
+      setState(state) {
+        const messages = [];
+        const attempt = (what, fn, fallback) => {
+          try {
+            fn();
+          } catch (err) {
+            messages.push(`${what}: ${errorText(err)}; the default is used`);
+            fallback?.();
+          }
+        };
+        if (pending) cancelAnimationFrame(pending);
+        pending = 0;
+        dragging = 0;
+        scene.reset(); // the defaults, so that the same state always gives the same result
+        for (const { name } of RESULTS) scene.setShown(name, state[name]);
+        // z1 before its turns, then the turns replayed (each one exact: a swap and a sign).
+        const before = turnBack(state.z1, state.turns);
+        let z1Good = true;
+        attempt(
+          'z1',
+          () => scene.setZ1(before[0], before[1]),
+          () => {
+            z1Good = false;
+            scene.setZ1(DEFAULTS.z1[0], DEFAULTS.z1[1]);
+          },
+        );
+        attempt('z2', () => scene.setZ2(state.z2[0], state.z2[1]), () => scene.setZ2(DEFAULTS.z2[0], DEFAULTS.z2[1]));
+        if (z1Good) {
+          attempt(
+            'turns',
+            () => {
+              for (let k = 0; k < state.turns; k += 1) scene.multiplyZ1ByI();
+            },
+            () => scene.setZ1(before[0], before[1]),
+          );
+        }
+        scene.select(state.selected === 'z2' ? 2 : 1);
+        for (const field of Object.values(fields)) field.error('');
+        showMessage('');
+        refresh();
+        return messages;
+      },
       unmount() {
         if (pending) cancelAnimationFrame(pending);
         stopDrag();
