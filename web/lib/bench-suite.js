@@ -9,8 +9,9 @@
 //   own format, prepared before timing;
 // - warm-up: each peer runs for `warmMs` (at least 3 runs) so V8 has tiered its code up;
 // - then `rounds` rounds; in each round every peer (in a shuffled order, so that noise from
-//   other processes hits all alike) takes one sample of `k` whole-batch runs, `k` chosen so a
-//   sample lasts at least `sampleMs` (the page's clock ticks in 0.1 ms);
+//   other processes hits all alike) takes one sample of `k` whole-batch runs, `k` doubled after
+//   the warm-up until the quickest of 3 samples lasts at least `sampleMs` (the page's clock
+//   ticks in 0.1 ms);
 // - the result per peer is the median time per item (ns) with the spread (min, quartiles, max);
 // - afterwards every peer's output is checked against an f64 reference computed with the
 //   core's f64 scalar API (a different code path): a peer whose results are off by more than
@@ -679,12 +680,17 @@ export function runWorkload({ core, libs, views, kind, n, warmMs = 150, rounds =
       p.impl.run();
       runs++;
     }
-    // Calibrate: double the runs per sample until a sample lasts at least sampleMs.
+    // Calibrate: double the runs per sample until the quickest of 3 samples lasts at least
+    // sampleMs (the quickest, so that one sample slowed by a pause cannot stop it early).
     p.k = 1;
     for (;;) {
-      const t1 = now();
-      for (let k = 0; k < p.k; k++) p.impl.run();
-      if (now() - t1 >= sampleMs) break;
+      let quickest = Infinity;
+      for (let rep = 0; rep < 3; rep++) {
+        const t1 = now();
+        for (let k = 0; k < p.k; k++) p.impl.run();
+        quickest = Math.min(quickest, now() - t1);
+      }
+      if (quickest >= sampleMs) break;
       p.k *= 2;
     }
   }
