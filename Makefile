@@ -56,7 +56,7 @@ test-e2e: pkg
 	node --test tests/e2e/
 
 # The benchmark (not part of `make test`): release build, native timings, then the browser run
-# (bench/run.mjs) writes bench/results.json and bench/results.md. About 5 minutes.
+# (bench/run.mjs) writes bench/results.json and bench/results.md. About 3 to 5 minutes.
 bench: pkg
 	@echo "bench: cargo bench --bench native (release, native glam)"
 	@cargo bench --quiet --bench native -- --json bench/native.json
