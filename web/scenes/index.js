@@ -9,6 +9,7 @@ import slerp from './slerp.js';
 import gimbal from './gimbal.js';
 import prosCons from './pros-cons.js';
 import calculator from './calculator.js';
+import benchmark from './benchmark.js';
 
-// The calculator comes last: it is a tool for every part of the lecture, not a part of it.
-export const SCENES = [complex, algebra, axisAngle, conventions, slerp, gimbal, prosCons, calculator];
+// After the lecture's seven: the calculator, a tool for every part of it, then the benchmark.
+export const SCENES = [complex, algebra, axisAngle, conventions, slerp, gimbal, prosCons, calculator, benchmark];
