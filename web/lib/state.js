@@ -12,6 +12,8 @@
 // (plain text, shown in the widget) and that parameter's default, never an exception. Only the
 // names in the list are ever looked up, so `__proto__` or `constructor` cannot reach an object.
 
+import { errorText } from './dom.js';
+
 /** The version this code writes; links without `v` are read as version 1. */
 export const LINK_VERSION = 1;
 /** Longest value read, in characters (a quaternion with 17 digits per component needs ~90). */
@@ -151,6 +153,24 @@ export function flag(fallback, { label } = {}) {
     write: (v) => (v ? '1' : '0'),
     equal: (a, b) => a === b,
   };
+}
+
+/**
+ * For a scene's `setState`: `attempt(what, fn, fallback)` runs `fn`; if the core refuses (throws),
+ * it adds "what: reason; the default is used" to `messages` and runs `fallback`.
+ * Returns `{ messages, attempt }`.
+ */
+export function refusals() {
+  const messages = [];
+  const attempt = (what, fn, fallback) => {
+    try {
+      fn();
+    } catch (err) {
+      messages.push(`${what}: ${errorText(err)}; the default is used`);
+      fallback?.();
+    }
+  };
+  return { messages, attempt };
 }
 
 /** The settings every scene carries in its link (they change how its numbers are shown). */

@@ -11,7 +11,7 @@ import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber, texMatrix } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { texAngle, texScientific, rowsOf, scientific } from '../lib/axis-angle-tex.js';
-import { number, numbers, flag } from '../lib/state.js';
+import { number, numbers, flag, refusals } from '../lib/state.js';
 
 const ORBIT_PER_PIXEL = 0.01;
 const TAU = 2 * Math.PI;
@@ -356,15 +356,7 @@ export default {
       }),
       /** Shows a state read from a link; returns messages for the parts the core refused. */
       setState(state) {
-        const messages = [];
-        const attempt = (what, fn, fallback) => {
-          try {
-            fn();
-          } catch (err) {
-            messages.push(`${what}: ${errorText(err)}; the default is used`);
-            fallback?.();
-          }
-        };
+        const { messages, attempt } = refusals();
         loop.pause();
         scene.reset(); // angle 0 and the starting camera
         angleGiven = null;

@@ -9,7 +9,7 @@ import { createFormat } from '../lib/format.js';
 import { renderFormula } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { formatPair, texComplex, texParenComplex, texShort, texTerm } from '../lib/complex-format.js';
-import { number, numbers, choice, flag } from '../lib/state.js';
+import { number, numbers, choice, flag, refusals } from '../lib/state.js';
 
 /** The results that can be shown or hidden, in the lecture's order (names as in setShown). */
 const RESULTS = [
@@ -392,15 +392,7 @@ export default {
       },
       /** Shows a state read from a link; returns messages for the parts the core refused. */
       setState(state) {
-        const messages = [];
-        const attempt = (what, fn, fallback) => {
-          try {
-            fn();
-          } catch (err) {
-            messages.push(`${what}: ${errorText(err)}; the default is used`);
-            fallback?.();
-          }
-        };
+        const { messages, attempt } = refusals();
         if (pending) cancelAnimationFrame(pending);
         pending = 0;
         dragging = 0;

@@ -10,7 +10,7 @@ import { createFormat } from '../lib/format.js';
 import { renderFormula, texMatrix, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
 import { choiceGroup } from '../lib/conventions-choice.js';
-import { number, numbers } from '../lib/state.js';
+import { number, numbers, refusals } from '../lib/state.js';
 
 const ORBIT_PER_PIXEL = 0.01;
 /** Reset's state (the core's default). The angle is π/3 correctly rounded (Rust's FRAC_PI_3),
@@ -333,15 +333,7 @@ export default {
       }),
       /** Shows a state read from a link; returns messages for the parts the core refused. */
       setState(state) {
-        const messages = [];
-        const attempt = (what, fn, fallback) => {
-          try {
-            fn();
-          } catch (err) {
-            messages.push(`${what}: ${errorText(err)}; the default is used`);
-            fallback();
-          }
-        };
+        const { messages, attempt } = refusals();
         axis.splice(0, 3, ...state.axis);
         attempt(
           'axis',

@@ -9,7 +9,7 @@ import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
-import { number, numbers, choice, flag } from '../lib/state.js';
+import { number, numbers, choice, flag, refusals } from '../lib/state.js';
 import { ORDER_GROUPS, ANGLE_NAMES, AXIS_NAMES, RING_NAMES, LOCK_MESSAGE, degrees, radians, texAngle, texTuple, describeOrder } from '../lib/gimbal-format.js';
 
 const ORBIT_PER_PIXEL = 0.01;
@@ -351,15 +351,7 @@ export default {
       }),
       /** Shows a state read from a link; returns messages for the parts the core refused. */
       setState(state) {
-        const messages = [];
-        const attempt = (what, fn, fallback) => {
-          try {
-            fn();
-          } catch (err) {
-            messages.push(`${what}: ${errorText(err)}; the default is used`);
-            fallback();
-          }
-        };
+        const { messages, attempt } = refusals();
         stopPlaying();
         // The order first: changing it re-expresses the pose, start and end, set next.
         attempt('euler', () => scene.setOrder(state.euler), () => scene.setOrder(DEFAULTS.euler));

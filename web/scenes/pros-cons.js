@@ -9,7 +9,7 @@ import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
-import { number, numbers, choice, flag } from '../lib/state.js';
+import { number, numbers, choice, flag, refusals } from '../lib/state.js';
 import { selectField, checkboxField, sci, sciAngle } from '../lib/pros-cons-fields.js';
 
 const ORBIT_PER_PIXEL = 0.01;
@@ -393,15 +393,7 @@ export default {
       }),
       /** Shows a state read from a link; returns messages for the parts the core refused. */
       setState(state) {
-        const messages = [];
-        const attempt = (what, fn, fallback) => {
-          try {
-            fn();
-          } catch (err) {
-            messages.push(`${what}: ${errorText(err)}; the default is used`);
-            fallback();
-          }
-        };
+        const { messages, attempt } = refusals();
         applyDrift({ steps: Number(state.steps), stepAngle: state['step-angle'], axis: [...state.axis], interval: Number(state.interval) }, messages);
         scene.setRenormalize(state.renormalize);
         // Where the quaternion came from: the first preset, the last "Random q", or the link.

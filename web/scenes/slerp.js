@@ -7,7 +7,7 @@ import { sceneLayout, readoutRow } from '../lib/layout.js';
 import { createFormat } from '../lib/format.js';
 import { renderFormula, texNumber } from '../lib/formula.js';
 import { emphasis } from '../lib/settings.js';
-import { number, numbers, choice, flag } from '../lib/state.js';
+import { number, numbers, choice, flag, refusals } from '../lib/state.js';
 
 const ORBIT_PER_PIXEL = 0.01;
 const TURN_PER_PIXEL = 0.01;
@@ -378,15 +378,7 @@ export default {
       }),
       /** Shows a state read from a link; returns messages for the parts the core refused. */
       setState(state) {
-        const messages = [];
-        const attempt = (what, fn, fallback) => {
-          try {
-            fn();
-          } catch (err) {
-            messages.push(`${what}: ${errorText(err)}; the default is used`);
-            fallback?.();
-          }
-        };
+        const { messages, attempt } = refusals();
         loop.pause();
         for (const which of ['start', 'end']) {
           typed[which] = [...state[which]];
