@@ -52,7 +52,7 @@ test-wasm: setup
 test-js: pkg
 	node --test tests/js/
 
-test-e2e: pkg
+test-e2e: build
 	node --test tests/e2e/
 
 # The benchmark (not part of `make test`): release build, native timings, then the browser run
