@@ -18,6 +18,7 @@ pub mod interpolation;
 pub mod matrix;
 pub mod picture;
 pub mod quaternion;
+pub mod record;
 pub mod renderer;
 pub mod rotation;
 pub mod scene;

@@ -55,19 +55,7 @@ impl Pen {
     }
 }
 
-/// How the whole picture is drawn: the viewport and an emphasis factor for line widths and
-/// text sizes (1 normally; larger in the playground's lecture-hall mode).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Viewport {
-    /// CSS pixels.
-    pub width: f64,
-    /// CSS pixels.
-    pub height: f64,
-    /// Device pixels per CSS pixel: the backing store is `width * pixel_ratio` wide.
-    pub pixel_ratio: f64,
-    /// Multiplies every line width and text size.
-    pub emphasis: f64,
-}
+pub use crate::picture::Viewport;
 
 fn path(ctx: &CanvasRenderingContext2d, shape: &Shape) -> Result<(), JsValue> {
     ctx.begin_path();

@@ -68,6 +68,23 @@ impl Camera {
         Ok(())
     }
 
+    /// Orbits the camera by `d_yaw` and `d_pitch` radians (a drag or an arrow key): the yaw
+    /// wraps into `[0, 2 pi)`, the pitch stays within `+-1.5`.
+    ///
+    /// Errors: NaN or infinity gives [`MathError::NotFinite`]; the camera stays.
+    ///
+    /// Example: from yaw 0.5, pitch 1.4, `orbit(-1.0, 0.3)` gives yaw `2 pi - 0.5`, pitch 1.5.
+    pub fn orbit(&mut self, d_yaw: f64, d_pitch: f64) -> MathResult<()> {
+        finite("the orbit yaw", d_yaw)?;
+        finite("the orbit pitch", d_pitch)?;
+        self.set_orbit(self.yaw + d_yaw, self.pitch + d_pitch)
+    }
+
+    /// The camera as `[yaw, pitch]` in radians, as a link gives it.
+    pub fn orbit_angles(&self) -> [f64; 2] {
+        [self.yaw, self.pitch]
+    }
+
     /// The rotation that takes world coordinates to camera coordinates:
     /// first `-yaw` about y, then `pitch` about x.
     pub fn view(&self) -> DQuat {

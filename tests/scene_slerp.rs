@@ -363,7 +363,7 @@ fn bad_input_is_refused_with_a_message_and_the_last_good_state_stays() {
     );
     assert!(s.set_t(f64::NAN).is_err());
     assert!(s.advance(f64::INFINITY).is_err());
-    assert!(s.orbit(f64::NAN, 0.0).is_err());
+    assert!(s.camera_mut().orbit(f64::NAN, 0.0).is_err());
     assert!(s.turn(Which::End, f64::NAN, 0.0).is_err());
     assert!(!s.set_traced(3), "there is no fourth body axis");
     assert_eq!(s, before, "nothing changed");
@@ -392,7 +392,7 @@ fn dragging_turns_the_end_about_the_screen_axes_and_keeps_its_sign() {
     // to the right by 0.3 rad turns the identity into 0.3 rad about y.
     let mut s = Interpolation::default();
     let c = s.camera();
-    s.orbit(-c.yaw, -c.pitch).expect("orbit");
+    s.camera_mut().orbit(-c.yaw, -c.pitch).expect("orbit");
     assert_eq!((s.camera().yaw, s.camera().pitch), (0.0, 0.0));
     s.set_end(DVec3::X, 0.0).expect("identity");
     s.turn(Which::End, 0.3, 0.0).expect("turn");

@@ -24,7 +24,9 @@ mod calculator;
 pub mod complex_plane;
 pub mod conventions;
 pub mod gimbal;
+pub mod js;
 pub mod pros_cons;
+mod scene_class;
 pub mod slerp;
 pub mod spin;
 pub mod surface;
@@ -46,3 +48,20 @@ pub use gimbal::GimbalScene;
 pub use pros_cons::ProsConsScene;
 pub use slerp::SlerpScene;
 pub use spin::SpinScene;
+
+use wasm_bindgen::prelude::*;
+
+/// A core error as a thrown JS `Error` with the core's message.
+pub(crate) fn js_error(error: crate::MathError) -> JsError {
+    JsError::new(&error.to_string())
+}
+
+#[wasm_bindgen(typescript_custom_section)]
+const REFUSAL: &'static str = "export interface Refusal { name: string; message: string; }";
+
+#[wasm_bindgen]
+extern "C" {
+    /// The parameters a scene refused in `setState`: `{ name, message }` each.
+    #[wasm_bindgen(typescript_type = "Refusal[]")]
+    pub type Refusals;
+}

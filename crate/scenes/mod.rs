@@ -1,13 +1,127 @@
 //! The playground's scenes as pure math: each module holds a scene's state, validates its
 //! inputs, computes its readouts with the core's formulas and lists the shapes to draw
 //! ([`crate::picture`]). No web types here, so every scene is tested natively too; the scene
-//! classes in [`crate::bindings`] wrap these for JavaScript.
+//! classes in [`crate::bindings`] wrap these for JavaScript, all through one contract,
+//! [`Scene`].
+//!
+//! The order of the scenes on the page is stated once, in `web/scenes/index.js`.
+
 pub mod algebra;
 pub mod axis_angle;
 pub mod benchmark;
 pub mod complex_plane;
-pub mod gimbal;
-
 pub mod conventions;
+pub mod gimbal;
 pub mod pros_cons;
 pub mod slerp;
+
+use crate::error::{MathError, MathResult};
+use crate::picture::{Drawn, Viewport};
+use crate::record::{Patch, Record, Refusal};
+use crate::scene::Camera;
+
+/// The contract every scene keeps, so that one binding ([`crate::bindings`]'s `scene_class!`)
+/// and one JavaScript scene kit serve them all.
+///
+/// - **State as given.** [`Scene::State`] is what a link says, field for field (the link's
+///   parameter names are its JavaScript names): an axis as typed, not normalized; an angle as
+///   typed, not wrapped. `set_state(s.state().into())` changes nothing and
+///   `state()` gives back exactly what was set. Derived values (the unit axis, the quaternion)
+///   are computed when read.
+/// - **Defaults in one place.** `Default` is the only place a scene's defaults are written;
+///   JavaScript reads them with [`Scene::defaults`].
+/// - **Partial updates with refusals.** [`Scene::set_state`] takes the fields to change; a
+///   field the scene cannot take is refused by name with a message for a student, and its value
+///   before stays. The other fields are still applied.
+/// - **Named readouts.** Every number the page shows comes from [`Scene::readouts`], a record
+///   with named fields.
+pub trait Scene: Default {
+    /// The state as given (a [`crate::record!`] with `patch`).
+    type State: Record + Clone + PartialEq + std::fmt::Debug;
+    /// The partial update of [`Scene::State`].
+    type Patch: Patch + From<Self::State>;
+    /// Every number the page shows, named.
+    type Readouts: Record;
+
+    /// The state as given.
+    fn state(&self) -> Self::State;
+
+    /// Applies the fields of `patch` that are `Some`; returns one [`Refusal`] per field it
+    /// could not take (that field keeps its value before).
+    fn set_state(&mut self, patch: Self::Patch) -> Vec<Refusal>;
+
+    /// The readouts of the current state.
+    fn readouts(&self) -> Self::Readouts;
+
+    /// Moves the animation on by `dt` seconds (scenes without one do nothing).
+    ///
+    /// Errors: a non-finite `dt` gives [`MathError::NotFinite`].
+    fn advance(&mut self, dt: f64) -> MathResult<()> {
+        crate::error::finite("the time step", dt).map(|_| ())
+    }
+
+    /// The shapes of one frame on `view` (CSS pixels; text and lines scaled by its emphasis).
+    fn frame(&self, view: &Viewport) -> MathResult<Vec<Drawn>>;
+
+    /// The orbiting camera, for scenes that have one.
+    fn camera_mut(&mut self) -> Option<&mut Camera> {
+        None
+    }
+
+    /// Labels on the canvas in degrees (`true`) or radians: the page's angle unit. It is a
+    /// setting of the reader, not part of the state.
+    fn set_degrees(&mut self, _degrees: bool) {}
+
+    /// The state of a new scene: its defaults.
+    fn defaults() -> Self::State {
+        Self::default().state()
+    }
+}
+
+/// Collects the refusals of a [`Scene::set_state`]: `refusals.check(name, result)` keeps the
+/// error of `result`, if any, under the parameter's name.
+#[derive(Debug, Default)]
+pub struct Refusals(pub Vec<Refusal>);
+
+impl Refusals {
+    /// Records `result`'s error (if any) as the refusal of `name`.
+    pub fn check(&mut self, name: &'static str, result: MathResult<()>) {
+        if let Err(e) = result {
+            self.refuse(name, e);
+        }
+    }
+
+    /// Records `error` as the refusal of `name`.
+    pub fn refuse(&mut self, name: &'static str, error: MathError) {
+        self.0.push(Refusal {
+            name,
+            message: error.to_string(),
+        });
+    }
+
+    /// Records a refusal of `name` with its own `message`.
+    pub fn say(&mut self, name: &'static str, message: impl Into<String>) {
+        self.0.push(Refusal {
+            name,
+            message: message.into(),
+        });
+    }
+
+    /// The refusals collected.
+    pub fn into_vec(self) -> Vec<Refusal> {
+        self.0
+    }
+}
+
+/// One of `names` as an index (a choice in a state, such as the traced axis "x", "y", "z").
+///
+/// Errors: another text gives a message listing the choices, for [`Refusals::say`].
+pub fn choice_index(what: &str, names: &[&str], given: &str) -> Result<usize, String> {
+    names.iter().position(|n| *n == given).ok_or_else(|| {
+        format!(
+            "{what} must be one of {}, not \"{}\"",
+            names.join(", "),
+            given.chars().take(20).collect::<String>()
+        )
+    })
+}

@@ -1,4 +1,4 @@
-//! Scene 5, interpolation: lerp, nlerp and slerp (the sin formula and the power form
+//! The interpolation scene (`slerp`): lerp, nlerp and slerp (the sin formula and the power form
 //! `q_i (q_i^-1 q_f)^t`) between a start and an end orientation, as pure math.
 //!
 //! The picture: a wireframe unit sphere on which the tip of one body axis is traced under each
@@ -178,6 +178,9 @@ pub fn rotation_between(a: DQuat, b: DQuat) -> Option<f64> {
 pub struct Interpolation {
     start: AxisAngle,
     end: AxisAngle,
+    /// The start and end as given: axis x, y, z (any nonzero length) and angle, radians.
+    start_given: [f64; 4],
+    end_given: [f64; 4],
     t: f64,
     direction: f64,
     path: Path,
@@ -185,7 +188,22 @@ pub struct Interpolation {
     traced: usize,
     camera: Camera,
     degrees: bool,
+    drag: Drag,
+    play: bool,
 }
+
+/// What dragging the picture does: orbit the camera or turn one of the orientations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Drag {
+    Orbit,
+    Start,
+    End,
+}
+
+/// The link names of [`Drag`]'s choices, in order.
+pub const DRAG_NAMES: [&str; 3] = ["orbit", "start", "end"];
+/// The link names of the traced body axis tip (0, 1, 2).
+pub const TRACED_NAMES: [&str; 3] = ["x", "y", "z"];
 
 /// The camera of this scene: closer than the cube scene's, as the sphere has radius 1.
 pub fn default_camera() -> Camera {
@@ -210,6 +228,8 @@ impl Default for Interpolation {
                 axis: DVec3::new(1.0, 1.0, 0.0).normalize(),
                 angle: 150f64.to_radians(),
             },
+            start_given: [0.0, 0.0, 1.0, 30f64.to_radians()],
+            end_given: [1.0, 1.0, 0.0, 150f64.to_radians()],
             t: 0.3,
             direction: 1.0,
             path: Path::Shortest,
@@ -217,6 +237,8 @@ impl Default for Interpolation {
             traced: 1,
             camera: default_camera(),
             degrees: false,
+            drag: Drag::Orbit,
+            play: true,
         }
     }
 }
@@ -225,12 +247,14 @@ impl Interpolation {
     /// Sets the start orientation (axis normalized; angle in radians). On error it stays.
     pub fn set_start(&mut self, axis: DVec3, angle: f64) -> MathResult<()> {
         self.start = AxisAngle::new(axis, angle)?;
+        self.start_given = [axis.x, axis.y, axis.z, angle];
         Ok(())
     }
 
     /// Sets the end orientation (axis normalized; angle in radians). On error it stays.
     pub fn set_end(&mut self, axis: DVec3, angle: f64) -> MathResult<()> {
         self.end = AxisAngle::new(axis, angle)?;
+        self.end_given = [axis.x, axis.y, axis.z, angle];
         Ok(())
     }
 
@@ -334,15 +358,6 @@ impl Interpolation {
         self.camera
     }
 
-    /// Orbits the camera by `d_yaw` and `d_pitch` radians (pitch kept within +-1.5).
-    pub fn orbit(&mut self, d_yaw: f64, d_pitch: f64) -> MathResult<()> {
-        finite("the orbit yaw", d_yaw)?;
-        finite("the orbit pitch", d_pitch)?;
-        self.camera.yaw = (self.camera.yaw + d_yaw).rem_euclid(std::f64::consts::TAU);
-        self.camera.pitch = (self.camera.pitch + d_pitch).clamp(-1.5, 1.5);
-        Ok(())
-    }
-
     pub fn reset_camera(&mut self) {
         self.camera = default_camera();
     }
@@ -369,9 +384,10 @@ impl Interpolation {
             Which::End => self.end,
         };
         let new = AxisAngle::from_quaternion(hamilton_product(d, old.quaternion()), old.axis)?;
+        let given = [new.axis.x, new.axis.y, new.axis.z, new.angle];
         match which {
-            Which::Start => self.start = new,
-            Which::End => self.end = new,
+            Which::Start => (self.start, self.start_given) = (new, given),
+            Which::End => (self.end, self.end_given) = (new, given),
         }
         Ok(())
     }
@@ -911,6 +927,191 @@ impl Interpolation {
             drawn.push(sample);
             x -= advance + 34.0 * e;
         }
+    }
+}
+
+crate::record! {
+    /// The interpolation scene's state as given: the link's parameters (README, "Links").
+    pub struct SlerpState, patch SlerpPatch {
+        /// The start `q0`: axis x, y, z as given (any nonzero length) and the angle, radians.
+        start: [f64; 4] => "start",
+        /// The end `q1`, as `start`.
+        end: [f64; 4] => "end",
+        /// The interpolation parameter, in [0, 1].
+        t: f64 => "t",
+        /// Both slerps take the shortest path (`false`: the long way).
+        shortest: bool => "shortest",
+        /// The method the cube follows: `lerp`, `nlerp`, `slerp` or `slerp-power`.
+        follow: String => "follow",
+        /// The body axis whose tip is traced: `x`, `y` or `z`.
+        traced: String => "traced",
+        /// What dragging the picture does: `orbit`, `start` or `end`.
+        drag: String => "drag",
+        /// The camera's yaw and pitch, radians.
+        camera: [f64; 2] => "camera",
+        /// Whether `t` sweeps by itself.
+        play: bool => "play",
+    }
+}
+
+crate::record! {
+    /// Every number the interpolation scene shows.
+    pub struct SlerpReadouts {
+        /// The interpolation parameter.
+        t: f64 => "t",
+        /// `q0` and `q1` (unit, `[w, x, y, z]`; `q1` as given, before any flip).
+        q0: [f64; 4] => "q0",
+        q1: [f64; 4] => "q1",
+        /// `q0 . q1`: negative means `-q1` is nearer.
+        dot: f64 => "dot",
+        /// Whether the slerps use `-q1` for `p1`.
+        flipped: bool => "flipped",
+        /// `Omega = arccos(p0 . p1)`, radians; the rotation swept is `2 Omega`.
+        omega: f64 => "omega",
+        /// The sin-formula weights of `p0` and `p1` at `t`.
+        weights: [f64; 2] => "weights",
+        /// `q(t)` of each method, `[w, x, y, z]`.
+        lerp: [f64; 4] => "lerp",
+        nlerp: [f64; 4] => "nlerp",
+        slerp: [f64; 4] => "slerp",
+        slerp_power: [f64; 4] => "slerpPower",
+        /// `|lerp(t)|`.
+        lerp_norm: f64 => "lerpNorm",
+        /// The largest component difference between the two forms of slerp.
+        slerp_difference: f64 => "slerpDifference",
+        /// The angular speed of each method, radians per unit `t` (`null` where `|q| ~ 0`).
+        speed_lerp: Option<f64> => "speedLerp",
+        speed_nlerp: Option<f64> => "speedNlerp",
+        speed_slerp: Option<f64> => "speedSlerp",
+    }
+}
+
+impl Interpolation {
+    fn set_orientation(&mut self, which: Which, given: [f64; 4]) -> MathResult<()> {
+        let [x, y, z, angle] = given;
+        for v in given {
+            finite(
+                match which {
+                    Which::Start => "the start",
+                    Which::End => "the end",
+                },
+                v,
+            )?;
+        }
+        match which {
+            Which::Start => self.set_start(DVec3::new(x, y, z), angle),
+            Which::End => self.set_end(DVec3::new(x, y, z), angle),
+        }
+    }
+}
+
+impl crate::scenes::Scene for Interpolation {
+    type State = SlerpState;
+    type Patch = SlerpPatch;
+    type Readouts = SlerpReadouts;
+
+    fn state(&self) -> SlerpState {
+        SlerpState {
+            start: self.start_given,
+            end: self.end_given,
+            t: self.t,
+            shortest: self.path != Path::Longest,
+            follow: self.follow.name().to_string(),
+            traced: TRACED_NAMES[self.traced].to_string(),
+            drag: DRAG_NAMES[self.drag as usize].to_string(),
+            camera: self.camera.orbit_angles(),
+            play: self.play,
+        }
+    }
+
+    fn set_state(&mut self, p: SlerpPatch) -> Vec<crate::record::Refusal> {
+        use crate::scenes::{choice_index, Refusals};
+        let mut r = Refusals::default();
+        if let Some(v) = p.start {
+            r.check("start", self.set_orientation(Which::Start, v));
+        }
+        if let Some(v) = p.end {
+            r.check("end", self.set_orientation(Which::End, v));
+        }
+        if let Some(t) = p.t {
+            r.check("t", self.set_t(t));
+        }
+        if let Some(shortest) = p.shortest {
+            self.set_shortest(shortest);
+        }
+        if let Some(name) = p.follow {
+            match Method::parse(&name) {
+                Some(m) => self.set_follow(m),
+                None => r.say(
+                    "follow",
+                    "the method must be one of lerp, nlerp, slerp, slerp-power",
+                ),
+            }
+        }
+        if let Some(name) = p.traced {
+            match choice_index("the traced axis", &TRACED_NAMES, &name) {
+                Ok(i) => self.traced = i,
+                Err(e) => r.say("traced", e),
+            }
+        }
+        if let Some(name) = p.drag {
+            match choice_index("the drag mode", &DRAG_NAMES, &name) {
+                Ok(i) => self.drag = [Drag::Orbit, Drag::Start, Drag::End][i],
+                Err(e) => r.say("drag", e),
+            }
+        }
+        if let Some([yaw, pitch]) = p.camera {
+            r.check("camera", self.camera.set_orbit(yaw, pitch));
+        }
+        if let Some(play) = p.play {
+            self.play = play;
+        }
+        r.into_vec()
+    }
+
+    fn readouts(&self) -> SlerpReadouts {
+        let t = self.t;
+        let q = |m: Method| components(self.at(m, t).unwrap_or(IDENTITY));
+        let (w0, w1) = self.weights(t);
+        SlerpReadouts {
+            t,
+            q0: components(self.q0()),
+            q1: components(self.q1()),
+            dot: self.dot(),
+            flipped: self.flipped(),
+            omega: self.omega(),
+            weights: [w0, w1],
+            lerp: q(Method::Lerp),
+            nlerp: q(Method::Nlerp),
+            slerp: q(Method::Slerp),
+            slerp_power: q(Method::SlerpPower),
+            lerp_norm: self.lerp_norm(t).unwrap_or(f64::NAN),
+            slerp_difference: self.slerp_difference(t).unwrap_or(f64::NAN),
+            speed_lerp: self.angular_speed(Method::Lerp, t),
+            speed_nlerp: self.angular_speed(Method::Nlerp, t),
+            speed_slerp: self.angular_speed(Method::Slerp, t),
+        }
+    }
+
+    fn advance(&mut self, dt: f64) -> MathResult<()> {
+        Interpolation::advance(self, dt)
+    }
+
+    fn frame(&self, view: &crate::picture::Viewport) -> MathResult<Vec<Drawn>> {
+        Ok(Interpolation::frame(
+            self,
+            view.width,
+            view.height,
+            view.emphasis,
+        ))
+    }
+
+    fn camera_mut(&mut self) -> Option<&mut Camera> {
+        Some(&mut self.camera)
+    }
+
+    fn set_degrees(&mut self, degrees: bool) {
+        self.degrees = degrees;
     }
 }
 

@@ -1,0 +1,341 @@
+// The scene kit: what every scene repeats, written once. A scene file is a declaration,
+//
+//   export default defineScene({
+//     id: 'slerp', title, summary, intro, canvasLabel,
+//     coreClass: 'SlerpScene',                      // the core's scene class (crate/bindings)
+//     params: { t: param.number({ min: 0, max: 1 }), ... },   // how each link value is read
+//     controls: [control.slider('t', { label, min, max, step }), ...],
+//     presets: [['90° about x', { start: [1, 0, 0, 0], ... }], ...],
+//     readouts: [['Ω', (r, f) => f.angle(r.omega)], ...],
+//     formula: (r, f, state) => ['\\Omega = ...', ...],
+//   });
+//
+// and the kit owns the rest: the layout, the canvas and its scene class, the animation loop
+// with the readout throttle, drag and arrow-key orbit, the settings, presets and Reset, field
+// validation with the message beside the field, getState/setState for links, and unmount.
+//
+// The core owns the state: every default comes from `XScene.defaults()`, every value shown
+// from `scene.state()` and `scene.readouts()`. Nothing here keeps a copy of it.
+import * as core from '../pkg/quaternion_playground.js';
+import { el, errorText, setText, isFocused } from './dom.js';
+import { numberField, slider, button } from './fields.js';
+import { attachScene, animationLoop, onDrag, prefersReducedMotion } from './canvas.js';
+import { sceneLayout, readoutRow } from './layout.js';
+import { createFormat } from './format.js';
+import { renderFormula } from './formula.js';
+import { emphasis } from './settings.js';
+import { number, numbers, choice, flag, text } from './state.js';
+
+/** Radians of camera orbit per CSS pixel dragged (and 10 px per arrow key). */
+export const ORBIT_PER_PIXEL = 0.01;
+/** How often the readouts follow a playing animation, ms. */
+export const READOUT_INTERVAL = 250;
+const KEYS = { ArrowLeft: [-10, 0], ArrowRight: [10, 0], ArrowUp: [0, -10], ArrowDown: [0, 10] };
+
+/**
+ * How each link parameter is read (lib/state.js), without its default: the kit takes the
+ * default from the core. `param.numbers(4, { nonzeroFirst: 3 })`, `param.number({ min, max })`,
+ * `param.choice(['x', 'y'])`, `param.flag()`, `param.text({ maxLength })`.
+ */
+export const param = {
+  number: (opts) => number(undefined, opts),
+  numbers: (n, opts) => numbers(n, undefined, opts),
+  choice: (values, opts) => choice(values, undefined, opts),
+  flag: (opts) => flag(undefined, opts),
+  text: (opts) => text(undefined, opts),
+};
+
+/**
+ * The scene's link parameters with the core's defaults as their fallbacks. Throws if the JS
+ * declaration and the core's state name different parameters (so the two cannot drift).
+ */
+function paramsWithDefaults(spec) {
+  const SceneClass = core[spec.coreClass];
+  if (!SceneClass) throw new Error(`the core has no scene class ${spec.coreClass}`);
+  const defaults = SceneClass.defaults();
+  const declared = Object.keys(spec.params);
+  const given = Object.keys(defaults);
+  const missing = given.filter((n) => !declared.includes(n));
+  const extra = declared.filter((n) => !given.includes(n));
+  if (missing.length || extra.length) {
+    throw new Error(`scene ${spec.id}: the JS params and ${spec.coreClass}'s state differ (not declared: ${missing.join(', ') || '-'}; not in the core: ${extra.join(', ') || '-'})`);
+  }
+  return Object.fromEntries(declared.map((name) => [name, { ...spec.params[name], fallback: defaults[name] }]));
+}
+
+/** The controls a declaration lists, each `{ element, show(state) }`, built by the kit. */
+export const control = {
+  /** A range slider for a number parameter; `digits` decimals shown; dragging pauses Play. */
+  slider: (name, opts) => ({ type: 'slider', name, ...opts }),
+  /** A checkbox for a flag parameter. */
+  checkbox: (name, opts) => ({ type: 'checkbox', name, ...opts }),
+  /** A select for a choice parameter: `options: [[value, text], ...]`. */
+  select: (name, opts) => ({ type: 'select', name, ...opts }),
+  /**
+   * Number fields for a numbers parameter: `parts: [['x', 'axis x'], ..., ['angle', 'angle']]`
+   * (each field's name is `name-part`), `angles: [3]` the indices typed in the angle unit.
+   */
+  numbers: (name, opts) => ({ type: 'numbers', name, ...opts }),
+  /** Anything else: `build(kit)` returns `{ element, show(state, readouts) }`. */
+  custom: (build) => ({ type: 'custom', build }),
+};
+
+/** Turns a declaration into the scene module the shell mounts (see scenes/index.js). */
+export function defineScene(spec) {
+  let params = null;
+  return {
+    id: spec.id,
+    title: spec.title,
+    summary: spec.summary,
+    /** The link parameters with the core's defaults (read once, after the core is loaded). */
+    get params() {
+      params ??= paramsWithDefaults(spec);
+      return params;
+    },
+    mount: (root, { settings }) => mountScene(spec, root, settings),
+  };
+}
+
+function mountScene(spec, root, settings) {
+  const f = createFormat(settings);
+  const ui = sceneLayout(root, { title: spec.title, intro: spec.intro, canvasLabel: spec.canvasLabel });
+  const SceneClass = core[spec.coreClass];
+  const { scene, fit } = attachScene(ui, SceneClass, settings);
+  const unit = () => settings.get().angleUnit;
+  scene.setDegrees(unit() === 'deg');
+  const showMessage = (message) => setText(ui.message, message);
+  const hasPlay = Object.hasOwn(spec.params, 'play');
+  const cleanups = [];
+
+  /** Applies `patch` in the core; returns the refusals (`{ name, message }`). */
+  const apply = (patch) => Array.from(scene.setState(patch));
+  /** A change from a control: refused values throw, so the field shows the message. */
+  function change(patch, { pause = false } = {}) {
+    if (pause) loop.pause();
+    const refused = apply(patch);
+    refresh();
+    if (refused.length) throw new Error(refused.map((r) => r.message).join('; '));
+    showMessage('');
+  }
+
+  const kit = { scene, settings, f, ui, change, apply, showMessage, refresh: () => refresh(), get loop() { return loop; } };
+  const controls = (spec.controls ?? []).map((c) => buildControl(c, kit));
+  const extra = spec.setup?.(kit) ?? {};
+
+  const play = hasPlay ? button('Pause', () => loop.toggle(), { class: 'primary', 'aria-pressed': 'false' }) : null;
+  const reset = button('Reset', () => {
+    loop.pause();
+    apply(SceneClass.defaults());
+    if (hasPlay) apply({ play: false });
+    showMessage('');
+    refresh();
+  });
+  ui.controls.append(...controls.filter((c) => c.before).map((c) => c.element), el('div', { class: 'buttons' }, play, reset), ...controls.filter((c) => !c.before).map((c) => c.element));
+  for (const [label, patch] of spec.presets ?? []) {
+    ui.presets.append(
+      button(label, () => {
+        loop.pause();
+        const refused = apply(typeof patch === 'function' ? patch(kit) : patch);
+        showMessage(refused.map((r) => `${r.name}: ${r.message}`).join('; '));
+        refresh();
+      }),
+    );
+  }
+
+  const rows = (spec.readouts ?? []).map(([label]) => readoutRow(ui.readout, label));
+  const formulaLines = [];
+  let lastReadout = -Infinity;
+  function refresh({ draw = true } = {}) {
+    if (draw) scene.draw();
+    const state = scene.state();
+    const r = scene.readouts();
+    for (const c of controls) c.show(state, r);
+    extra.show?.(state, r);
+    (spec.readouts ?? []).forEach(([, text], i) => setText(rows[i], text(r, f, state)));
+    const lines = spec.formula?.(r, f, state) ?? [];
+    while (formulaLines.length < lines.length) {
+      const line = el('div', { class: 'formula-line' });
+      ui.formula.append(line);
+      formulaLines.push(line);
+    }
+    lines.forEach((tex, i) => renderFormula(formulaLines[i], tex));
+  }
+
+  const loop = animationLoop(
+    (dt) => {
+      scene.frame(dt);
+      const now = performance.now();
+      if (now - lastReadout > READOUT_INTERVAL) {
+        lastReadout = now;
+        refresh({ draw: false });
+      }
+    },
+    {
+      autoplay: false,
+      onError: showMessage,
+      onChange: (playing) => {
+        if (hasPlay) {
+          apply({ play: playing });
+          play.textContent = playing ? 'Pause' : 'Play';
+          play.setAttribute('aria-pressed', String(!playing));
+        }
+        if (!playing) refresh();
+      },
+    },
+  );
+  /** Plays if the core's state says so and the user allows motion. */
+  function follow() {
+    if (!hasPlay) return;
+    const wanted = scene.state().play && !prefersReducedMotion();
+    if (wanted) loop.play();
+    else {
+      loop.pause();
+      apply({ play: false });
+      play.textContent = 'Play';
+      play.setAttribute('aria-pressed', 'true');
+    }
+  }
+
+  const move = (dx, dy) => (spec.drag ? spec.drag(kit, dx, dy) : scene.orbit(-dx * ORBIT_PER_PIXEL, dy * ORBIT_PER_PIXEL));
+  const moved = (dx, dy) => {
+    try {
+      // A drag that changes the state (not only the camera) refreshes the readouts too.
+      if (move(dx, dy) === 'state') refresh();
+      else if (!loop.playing) scene.draw();
+    } catch (err) {
+      showMessage(errorText(err));
+    }
+  };
+  if (spec.drag !== false) {
+    cleanups.push(onDrag(ui.canvas, moved));
+    const onKey = (e) => {
+      const k = KEYS[e.key];
+      if (!k) return;
+      e.preventDefault();
+      moved(k[0], k[1]);
+    };
+    ui.canvas.addEventListener('keydown', onKey);
+    cleanups.push(() => ui.canvas.removeEventListener('keydown', onKey));
+  }
+  cleanups.push(
+    settings.subscribe(() => {
+      scene.setEmphasis(emphasis(settings.get()));
+      scene.setDegrees(unit() === 'deg');
+      refresh();
+    }),
+  );
+  refresh();
+  follow();
+
+  return {
+    /** One update and draw, for measuring the frame time. */
+    frame: () => scene.frame(1 / 60),
+    /** The state for a link: the core's, as given. */
+    getState: () => scene.state(),
+    /**
+     * Shows a state read from a link. A value the core refuses takes its default; returns a
+     * message for each.
+     */
+    setState(state) {
+      loop.pause();
+      const refused = apply(state);
+      if (refused.length) {
+        const defaults = SceneClass.defaults();
+        apply(Object.fromEntries(refused.map((r) => [r.name, defaults[r.name]])));
+      }
+      showMessage('');
+      refresh();
+      follow();
+      return refused.map((r) => `${r.name}: ${r.message}; the default is used`);
+    },
+    unmount() {
+      loop.destroy();
+      for (const cleanup of cleanups) cleanup();
+      extra.destroy?.();
+      fit.destroy();
+      scene.free();
+    },
+  };
+}
+
+/** One control of a declaration, bound to the kit: `{ element, show(state, readouts) }`. */
+function buildControl(c, kit) {
+  const { f, change, settings } = kit;
+  const id = (name) => `${kit.ui.canvas.id || 'scene'}-${name}-${Math.random().toString(36).slice(2, 8)}`;
+  if (c.type === 'custom') return c.build(kit);
+  if (c.type === 'slider') {
+    const s = slider({
+      label: c.label,
+      name: c.name,
+      min: c.min,
+      max: c.max,
+      step: c.step,
+      value: c.min,
+      format: (v) => f.number(v, c.digits ?? 2),
+      onValue: (v) => {
+        try {
+          change({ [c.name]: v }, { pause: true });
+        } catch (err) {
+          kit.showMessage(errorText(err));
+        }
+      },
+    });
+    return { element: s.element, show: (state) => s.set(state[c.name]) };
+  }
+  if (c.type === 'checkbox') {
+    const inputId = id(c.name);
+    const input = el('input', { id: inputId, type: 'checkbox', dataset: { field: c.name }, onchange: () => guarded(() => change({ [c.name]: input.checked })) });
+    const element = el('div', { class: `field ${c.class ?? ''}`.trim() }, el('label', { for: inputId }, input, ` ${c.label}`));
+    return { element, show: (state) => (input.checked = state[c.name]) };
+  }
+  if (c.type === 'select') {
+    const inputId = id(c.name);
+    const input = el(
+      'select',
+      { id: inputId, dataset: { field: c.name }, onchange: () => guarded(() => change({ [c.name]: input.value })) },
+      c.options.map(([v, label]) => el('option', { value: v }, label)),
+    );
+    const element = el('div', { class: 'field' }, el('label', { for: inputId }, c.label), input);
+    return { element, show: (state) => (input.value = state[c.name]) };
+  }
+  if (c.type === 'numbers') {
+    const angles = new Set(c.angles ?? []);
+    const fields = c.parts.map(([part, label], i) =>
+      numberField({
+        label,
+        name: `${c.name}-${part}`,
+        value: 0,
+        unit: angles.has(i) ? settings.get().angleUnit : '',
+        onValue: (v) => {
+          const value = Array.from(kit.scene.state()[c.name]);
+          value[i] = angles.has(i) ? f.fromUnit(v) : v;
+          change({ [c.name]: value }, { pause: c.pause });
+        },
+      }),
+    );
+    const element = el('fieldset', { class: c.class ?? 'numbers' }, el('legend', {}, c.legend), el('div', { class: 'field-row' }, fields.map((x) => x.element)));
+    return {
+      element,
+      show(state) {
+        state[c.name].forEach((v, i) => {
+          const field = fields[i];
+          if (angles.has(i)) {
+            const unitLabel = field.element.querySelector('.unit');
+            if (unitLabel) unitLabel.textContent = ` (${settings.get().angleUnit})`;
+          }
+          // The field being typed in keeps the text as typed.
+          if (!isFocused(field.input)) field.set(angles.has(i) ? f.toUnit(v) : v, 12);
+        });
+      },
+    };
+  }
+  throw new Error(`unknown control type ${c.type}`);
+
+  function guarded(fn) {
+    try {
+      fn();
+    } catch (err) {
+      kit.showMessage(errorText(err));
+    }
+  }
+}
