@@ -1,3 +1,10 @@
+// Replaced by lib/format.js (`f = createFormat(settings)`); delete this file when the algebra
+// scene is converted:
+//   componentOrder(order)           -> f.ordered(q) (the components themselves, reordered)
+//   componentNames(order)           -> f.componentNames()
+//   digitsFor(values, d)            -> f.digitsFor(values, d) (or the pure digitsFor)
+//   texQuaternion(q, d, order)      -> f.tex.quaternion(q, d) (order from the settings, or f.with({ order }))
+//   minusSign(text)                 -> realMinus(text)
 // Helpers of the quaternion-algebra scene (scene 2): component order and TeX tuples that follow
 // the playground's settings. Formatting only; every number comes from the WASM core.
 import { texNumber } from './formula.js';

@@ -1,3 +1,10 @@
+// Replaced by lib/format.js (`f = createFormat(settings)`); delete this file when the
+// axis-angle scene is converted:
+//   texAngle(radians, unit)  -> f.tex.angle(radians) (radians now with the settings' digits and a
+//                               "\ \text{rad}" suffix, the twin of f.angle)
+//   scientific(v)            -> f.scientific(v) (1 decimal by default, as here)
+//   texScientific(v)         -> f.tex.scientific(v)
+//   rowsOf(values)           -> rowsOf(values) (pure export of format.js)
 // Small formatting helpers of the axis-angle scene (scene 3): angles and tiny numbers in TeX,
 // and a row-major matrix as rows.
 import { texNumber } from './formula.js';

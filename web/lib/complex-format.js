@@ -1,3 +1,10 @@
+// Replaced by lib/format.js (`f = createFormat(settings)`); delete this file when the complex
+// scene is converted:
+//   texShort(v, d)           -> f.tex.number(v, d) (keeps trailing zeros: "1.500", as the readout)
+//   texTerm(v, d)            -> f.tex.signed(v, d) ("+ 1.500", "- 0.500") in place of "(-0.5)"
+//   texComplex(re, im, d)    -> f.tex.complex(re, im, d) ("1.500 + 1.000i", the twin of f.complex)
+//   texParenComplex(re, im)  -> `(${f.tex.complex(re, im)})`
+//   formatPair([re, im], fmt) -> f.vector([re, im]) ("(-1.0000, 0.0000)")
 // Number formatting for the complex-numbers scene's formulas and readouts (the numbers come
 // from the WASM core; these only turn them into text).
 import { texNumber } from './formula.js';

@@ -1,3 +1,5 @@
+// No format.js replacement: choiceGroup is a control, not a number format (it belongs with
+// lib/fields.js, or in the Conventions scene).
 // A labelled group of radio buttons drawn as a segmented toggle (used by the Conventions
 // scene). Native radios: Tab reaches the group, the arrow keys move the choice, and a screen
 // reader announces the legend, each option and its hint.

@@ -1,3 +1,11 @@
+// Formatting here is replaced by lib/format.js (`f = createFormat(settings)`); when the gimbal
+// scene is converted, the rest (ORDER_GROUPS, ANGLE_NAMES, AXIS_NAMES, RING_NAMES,
+// LOCK_MESSAGE, describeOrder: words, not number formats) moves into the scene:
+//   degrees(radians)         -> f.with({ angleUnit: 'deg' }).toUnit(radians)
+//   radians(degrees)         -> f.with({ angleUnit: 'deg' }).fromUnit(degrees)
+//   texAngle(radians, unit)  -> f.tex.angle(radians) ("30.00^\circ", the same 2 decimals as the
+//                               readout's f.angle, where this file had 1)
+//   texTuple(q, order)       -> f.tex.quaternion(q) (settings' digits; f.with({ order }) for another order)
 // Text and TeX helpers of the gimbal-lock scene (scenes/gimbal.js): order names, ring names and
 // angles for formulas. No arithmetic on rotations here; that is the WASM core's.
 import { texNumber } from './formula.js';

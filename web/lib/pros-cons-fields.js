@@ -1,3 +1,9 @@
+// The number formats here are replaced by lib/format.js (`f = createFormat(settings)`):
+//   sci(v, digits)           -> f.scientific(v, digits)
+//   sciAngle(radians, unit)  -> f.angle(radians) (scientific below 1e-3 in the shown unit, with
+//                               3 decimals, the rule of every scene)
+// selectField and checkboxField are controls, not formats: no format.js replacement (they
+// belong with lib/fields.js).
 // Controls and number formats of the pros-and-cons scene that the shared libraries do not have:
 // a labelled select, a labelled checkbox, and scientific notation for tiny errors.
 import { el } from './dom.js';
