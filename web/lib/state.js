@@ -29,6 +29,9 @@ export function quote(text) {
   return `"${clean.length > 24 ? `${clean.slice(0, 24)}…` : clean}"`;
 }
 
+/** A number in JavaScript's shortest exact form; -0 as "-0" (String(-0) is "0"), so it comes back too. */
+const writeNumber = (v) => (Object.is(v, -0) ? '-0' : String(v));
+
 function parseNumber(text, name) {
   const t = text.trim();
   if (t === '') return { error: `${name}: the value is missing` };
@@ -57,7 +60,7 @@ export function number(fallback, { min = -Infinity, max = Infinity, integer = fa
       if (value < min || value > max) return { error: `${name}: ${value} is outside ${min} to ${max}` };
       return { value };
     },
-    write: (v) => String(v),
+    write: writeNumber,
     equal: (a, b) => Object.is(a, b) || a === b,
   };
 }
@@ -94,7 +97,7 @@ export function numbers(n, fallback, { min = -1e6, max = 1e6, nonzero = false, n
       }
       return { value };
     },
-    write: (v) => v.map(String).join(','),
+    write: (v) => Array.from(v, writeNumber).join(','),
     equal: (a, b) => a === b || (!!a && !!b && a.length === b.length && a.every((x, i) => Object.is(x, b[i]) || x === b[i])),
   };
 }
