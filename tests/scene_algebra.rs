@@ -28,16 +28,6 @@ fn with(p: DQuat, q: DQuat) -> Algebra {
     scene
 }
 
-fn texts(drawn: &[Drawn]) -> Vec<(String, f64, [f64; 2])> {
-    drawn
-        .iter()
-        .filter_map(|d| match &d.shape {
-            Shape::Text { text, size, at, .. } => Some((text.clone(), *size, *at)),
-            _ => None,
-        })
-        .collect()
-}
-
 /// The bars of the chart: filled polygons and the ticks of zero components, on layer 1.
 fn bars(drawn: &[Drawn]) -> Vec<&Drawn> {
     drawn.iter().filter(|d| d.depth == 1.0).collect()
@@ -460,10 +450,10 @@ fn bad_input_keeps_the_last_good_state() {
 #[wasm_bindgen_test(unsupported = test)]
 fn chart_has_four_labelled_groups_of_four_coloured_bars() {
     let drawn = Algebra::default().frame(640.0, 480.0, 1.0);
-    let labels = texts(&drawn);
+    let shown = labels(&drawn);
     for group in ["p", "q", "pq", "qp"] {
         assert_eq!(
-            labels
+            shown
                 .iter()
                 .filter(|(t, size, _)| t == group && *size == 16.0)
                 .count(),
@@ -473,7 +463,7 @@ fn chart_has_four_labelled_groups_of_four_coloured_bars() {
     }
     for name in COMPONENT_NAMES {
         assert_eq!(
-            labels.iter().filter(|(t, _, _)| t == name).count(),
+            shown.iter().filter(|(t, _, _)| t == name).count(),
             4,
             "component label {name} under each group"
         );
@@ -499,18 +489,17 @@ fn chart_marks_exactly_the_components_where_pq_and_qp_differ() {
     let drawn = scene.frame(640.0, 480.0, 1.0);
     let starred: Vec<String> = texts(&drawn)
         .into_iter()
-        .map(|(t, _, _)| t)
         .filter(|t| t.ends_with('*') && t.len() > 1)
         .collect();
     assert_eq!(starred, vec!["1*", "\u{2212}1*"], "pq.z = 1 and qp.z = -1");
     let dashed_bars = bars(&drawn).iter().filter(|d| d.paint.dashed).count();
     assert_eq!(dashed_bars, 2);
-    assert!(texts(&drawn).iter().any(|(t, _, _)| t.contains("differ")));
+    assert!(texts(&drawn).iter().any(|t| t.contains("differ")));
 
     scene.apply(Preset::Commute).expect("a finite preset");
     let drawn = scene.frame(640.0, 480.0, 1.0);
     assert!(bars(&drawn).iter().all(|d| !d.paint.dashed));
-    assert!(texts(&drawn).iter().any(|(t, _, _)| t.contains("commute")));
+    assert!(texts(&drawn).iter().any(|t| t.contains("commute")));
 }
 
 #[wasm_bindgen_test(unsupported = test)]
@@ -571,7 +560,7 @@ fn chart_in_xyzw_order_lists_w_last() {
     let mut scene = Algebra::default();
     scene.set_order(ComponentOrder::Xyzw);
     let drawn = scene.frame(640.0, 480.0, 1.0);
-    let names: Vec<String> = texts(&drawn)
+    let names: Vec<String> = labels(&drawn)
         .into_iter()
         .filter(|(t, size, _)| COMPONENT_NAMES.contains(&t.as_str()) && *size == 12.0)
         .take(4)

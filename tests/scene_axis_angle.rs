@@ -326,16 +326,6 @@ fn circles_of(drawn: &[Drawn], color: [u8; 3]) -> Vec<[f64; 2]> {
         .collect()
 }
 
-fn texts_of(drawn: &[Drawn]) -> Vec<String> {
-    drawn
-        .iter()
-        .filter_map(|d| match &d.shape {
-            Shape::Text { text, .. } => Some(text.clone()),
-            _ => None,
-        })
-        .collect()
-}
-
 #[wasm_bindgen_test(unsupported = test)]
 fn the_picture_shows_p_and_its_image_labelled_and_the_arc_from_p_to_the_image() {
     // 90deg about z takes p = (1, 0, 0) to (0, 1, 0) along the quarter circle in the xy plane.
@@ -355,11 +345,11 @@ fn the_picture_shows_p_and_its_image_labelled_and_the_arc_from_p_to_the_image() 
     assert_eq!(images.len(), 1, "one dot for the image");
     assert_all_close("p on screen", &points[0], &project(DVec3::X), 1e-9);
     assert_all_close("image on screen", &images[0], &project(DVec3::Y), 1e-9);
-    let texts = texts_of(&drawn);
+    let shown = texts(&drawn);
     for name in ["p", "q p q⁻¹", "x", "y", "z", "v"] {
         assert!(
-            texts.iter().any(|t| t == name),
-            "label {name:?} in {texts:?}"
+            shown.iter().any(|t| t == name),
+            "label {name:?} in {shown:?}"
         );
     }
     // The arc: thick cyan pieces, the first starting at p and the last ending at the image.

@@ -2,6 +2,9 @@
 //! group, the speed-up against the fastest JS peer in the label, failed checks shown and left
 //! out, and bad times refused.
 
+mod common;
+
+use common::texts;
 use quaternion_playground::picture::{Drawn, Paint, Shape};
 use quaternion_playground::scenes::benchmark::*;
 use quaternion_playground::MathError;
@@ -33,16 +36,6 @@ fn bar_widths(drawn: &[Drawn], colour: [u8; 3]) -> Vec<f64> {
                     fill: Some((c, a)), ..
                 },
             ) if c == colour && a == 1.0 => Some(points[1][0] - points[0][0]),
-            _ => None,
-        })
-        .collect()
-}
-
-fn texts(drawn: &[Drawn]) -> Vec<String> {
-    drawn
-        .iter()
-        .filter_map(|d| match &d.shape {
-            Shape::Text { text, .. } => Some(text.clone()),
             _ => None,
         })
         .collect()

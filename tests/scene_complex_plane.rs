@@ -29,18 +29,6 @@ fn assert_complex(what: &str, actual: Complex, expected: [f64; 2], tol: f64) {
     assert_all_close(what, &[actual.re, actual.im], &expected, tol);
 }
 
-fn texts(scene: &ComplexPlane) -> Vec<String> {
-    scene
-        .frame(W, H, 1.0)
-        .expect("a valid viewport")
-        .into_iter()
-        .filter_map(|d| match d.shape {
-            Shape::Text { text, .. } => Some(text),
-            _ => None,
-        })
-        .collect()
-}
-
 /// `(start, end)` of every arc drawn, as the sweep in plane angles (counter-clockwise
 /// positive) and the radius.
 fn arcs(scene: &ComplexPlane) -> Vec<(f64, f64)> {
@@ -151,7 +139,9 @@ fn multiplying_z1_by_i_turns_it_a_quarter_turn_and_twice_a_half_turn() {
     let before = scene.before_turns().expect("z1 before the turns");
     assert_complex("z1 before", before, [2.0, 1.0], 0.0);
     assert!(
-        texts(&scene).iter().any(|t| t == "×i²"),
+        texts(&scene.frame(W, H, 1.0).expect("a valid viewport"))
+            .iter()
+            .any(|t| t == "×i²"),
         "the turn arc is labelled ×i²"
     );
     // Setting z1 starts afresh.
@@ -234,7 +224,7 @@ fn dividing_by_zero_is_undefined_with_the_cores_message_and_the_other_results_st
     assert_complex("z1 + 0", r.sum, [2.0, 1.0], 0.0);
     assert_complex("z1 - 0", r.difference, [2.0, 1.0], 0.0);
     assert_complex("z1 0", r.product, [0.0, 0.0], 0.0);
-    let shown = texts(&scene);
+    let shown = texts(&scene.frame(W, H, 1.0).expect("a valid viewport"));
     assert!(
         shown.iter().any(|t| t == "z1/z2 undefined: z2 = 0"),
         "the canvas says the quotient is undefined: {shown:?}"
@@ -362,7 +352,7 @@ fn the_frame_has_the_axes_the_unit_circle_and_a_labelled_arrow_for_each_shown_re
             if center == [200.0, 150.0] && radius == 37.5)),
         "the unit circle"
     );
-    let shown = texts(&scene);
+    let shown = texts(&scene.frame(W, H, 1.0).expect("a valid viewport"));
     for label in [
         "Re", "Im", "|z| = 1", "z1", "z2", "z1+z2", "z1−z2", "z1·z2", "z1/z2", "z1*", "θ1", "θ2",
         "θ1+θ2", "i", "−i", "1", "−1",
@@ -374,7 +364,7 @@ fn the_frame_has_the_axes_the_unit_circle_and_a_labelled_arrow_for_each_shown_re
     }
     scene.set_shown(Operation::Sum, false);
     scene.set_shown(Operation::Product, false);
-    let shown = texts(&scene);
+    let shown = texts(&scene.frame(W, H, 1.0).expect("a valid viewport"));
     for hidden in ["z1+z2", "z1·z2", "θ1+θ2"] {
         assert!(!shown.iter().any(|t| t == hidden), "{hidden} is hidden");
     }

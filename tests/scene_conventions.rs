@@ -10,7 +10,7 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use common::*;
 use glam::{DMat4, DQuat, DVec3};
 use quaternion_playground::matrix::{from_rows, to_rows};
-use quaternion_playground::picture::{Drawn, Shape};
+use quaternion_playground::picture::Shape;
 use quaternion_playground::quaternion::components;
 use quaternion_playground::scene::Camera;
 use quaternion_playground::scenes::conventions::*;
@@ -34,16 +34,6 @@ fn scene(axis: DVec3, angle: f64, v: DVec3) -> Conventions {
     s.set_angle(angle).expect("a finite angle");
     s.set_vector(v).expect("a finite vector");
     s
-}
-
-fn texts(drawn: &[Drawn]) -> Vec<String> {
-    drawn
-        .iter()
-        .filter_map(|d| match &d.shape {
-            Shape::Text { text, .. } => Some(text.clone()),
-            _ => None,
-        })
-        .collect()
 }
 
 #[wasm_bindgen_test(unsupported = test)]

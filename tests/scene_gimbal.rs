@@ -381,16 +381,6 @@ fn polylines_of(drawn: &[quaternion_playground::picture::Drawn], color: [u8; 3])
         .count()
 }
 
-fn texts(drawn: &[quaternion_playground::picture::Drawn]) -> Vec<String> {
-    drawn
-        .iter()
-        .filter_map(|d| match &d.shape {
-            Shape::Text { text, .. } => Some(text.clone()),
-            _ => None,
-        })
-        .collect()
-}
-
 #[wasm_bindgen_test(unsupported = test)]
 fn frame_draws_sorted_rings_a_legend_and_at_the_lock_a_banner_and_the_lost_axis() {
     let free = gimbal("YXZ", [0.3, 0.4, 0.5])

@@ -35,16 +35,6 @@ fn last(series: &DriftSeries) -> DriftSample {
     *series.last().expect("at least one sample")
 }
 
-fn texts(drawn: &[Drawn]) -> Vec<String> {
-    drawn
-        .iter()
-        .filter_map(|d| match &d.shape {
-            Shape::Text { text, .. } => Some(text.clone()),
-            _ => None,
-        })
-        .collect()
-}
-
 fn all_points(drawn: &[Drawn]) -> Vec<[f64; 2]> {
     drawn
         .iter()

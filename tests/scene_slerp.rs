@@ -443,16 +443,6 @@ fn axis_angle_from_minus_q_is_an_angle_past_180_degrees() {
     );
 }
 
-fn texts(drawn: &[quaternion_playground::picture::Drawn]) -> Vec<String> {
-    drawn
-        .iter()
-        .filter_map(|d| match &d.shape {
-            Shape::Text { text, .. } => Some(text.clone()),
-            _ => None,
-        })
-        .collect()
-}
-
 #[wasm_bindgen_test(unsupported = test)]
 fn the_frame_is_sorted_far_to_near_with_a_legend_entry_per_method() {
     let s = Interpolation::default();

@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 use glam::{DMat4, DQuat, DVec3};
+use quaternion_playground::picture::{Drawn, Shape};
 use quaternion_playground::quaternion::{components, quaternion};
 
 /// How many pseudo-random cases each identity sweep checks.
@@ -166,4 +167,20 @@ pub mod browser {
             .data();
         [data[0], data[1], data[2]]
     }
+}
+
+/// The strings of a frame's text labels, in drawing order.
+pub fn texts(drawn: &[Drawn]) -> Vec<String> {
+    labels(drawn).into_iter().map(|(text, _, _)| text).collect()
+}
+
+/// A frame's text labels with their size (px) and anchor `[x, y]`, in drawing order.
+pub fn labels(drawn: &[Drawn]) -> Vec<(String, f64, [f64; 2])> {
+    drawn
+        .iter()
+        .filter_map(|d| match &d.shape {
+            Shape::Text { text, size, at, .. } => Some((text.clone(), *size, *at)),
+            _ => None,
+        })
+        .collect()
 }

@@ -6,6 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 
 import { checkPackage, launchBrowser, repoDir, startDevServer } from './server.mjs';
+import { fixed } from '../../web/lib/format.js';
 
 export const VIEWPORT = { width: 1280, height: 800 };
 /** The background the Rust renderer paints (crate/picture.rs). */
@@ -147,3 +148,23 @@ export async function screenshot(page, name) {
   await page.screenshot({ path: file });
   return file;
 }
+
+// The readouts' number format, for exact-string expectations. `fixed` is the page's own
+// (web/lib/format.js, unit-tested with hand-derived values in tests/js/format.test.mjs), so
+// these expectations and the page cannot drift apart.
+export { fixed };
+
+/** A number as the readouts show it with the default settings: 4 decimals, no "-0.0000". */
+export const f4 = (v) => fixed(v, 4);
+
+/** Numbers (an array or a typed array) as a readout lists them: "(a, b, c)", 4 decimals by default. */
+export const tuple = (values, digits = 4) => `(${Array.from(values, (v) => fixed(v, digits)).join(', ')})`;
+
+/** A core Quaternion as the readout lists it in (w, x, y, z) order, 4 decimals; frees it. */
+export const quat = (q) => {
+  try {
+    return tuple(q.toArray());
+  } finally {
+    q.free();
+  }
+};

@@ -6,7 +6,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 
-import { assertNoProblems, canvasStats, changed, openPage, readout, screenshot, sleep, startSuite, typeInto } from './harness.mjs';
+import { assertNoProblems, canvasStats, changed, openPage, readout, screenshot, sleep, startSuite, tuple, typeInto } from './harness.mjs';
 
 const pkgUrl = new URL('../../web/pkg/quaternion_playground.js', import.meta.url);
 const wasmUrl = new URL('../../web/pkg/quaternion_playground_bg.wasm', import.meta.url);
@@ -23,9 +23,6 @@ before(async () => {
 after(async () => {
   await suite?.stop();
 });
-
-/** "(a, b, c, d)" as the readouts print a quaternion in (w, x, y, z) order, 4 decimals. */
-const tuple = (values) => `(${values.map((v) => (Number(v.toFixed(4)) === 0 ? (0).toFixed(4) : v.toFixed(4))).join(', ')})`;
 
 /** pq computed by the core in node, for p and q as [w, x, y, z]. */
 function product(p, q) {

@@ -11,7 +11,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 
-import { assertNoProblems, canvasStats, changed, openPage, readout, screenshot, sleep, startSuite, typeInto } from './harness.mjs';
+import { assertNoProblems, canvasStats, changed, openPage, readout, screenshot, sleep, startSuite, tuple, typeInto } from './harness.mjs';
 
 /** The colours of crate/scene.rs: body axes x, y, z and the rotation axis. */
 const COLORS = { red: [230, 57, 70], green: [42, 157, 80], blue: [40, 110, 230], yellow: [245, 190, 40] };
@@ -33,17 +33,12 @@ after(async () => {
   await suite?.stop();
 });
 
-const f4 = (v) => {
-  const s = v.toFixed(4);
-  return Number(s) === 0 ? '0.0000' : s;
-};
-const vec = (values) => `(${values.map(f4).join(', ')})`;
 /** The core's quaternion for an axis and an angle, as the readout prints it. */
 function coreQ(axis, angle, order = 'wxyz') {
   const q = core.Quaternion.rotationAxis(axis[0], axis[1], axis[2], angle);
   try {
     const [w, x, y, z] = q.toArray();
-    return order === 'xyzw' ? `(x, y, z, w) = ${vec([x, y, z, w])}` : `(w, x, y, z) = ${vec([w, x, y, z])}`;
+    return order === 'xyzw' ? `(x, y, z, w) = ${tuple([x, y, z, w])}` : `(w, x, y, z) = ${tuple([w, x, y, z])}`;
   } finally {
     q.free();
   }
@@ -117,7 +112,7 @@ describe('axis-angle scene', () => {
       const start = await canvasStats(page);
       // 90 degrees about x: q = (cos 45°, sin 45°, 0, 0); R_x(90°) takes y to z.
       await preset(page, 'x90');
-      assert.equal(await readout(page, 'q'), `(w, x, y, z) = ${vec([Math.SQRT1_2, Math.SQRT1_2, 0, 0])}`);
+      assert.equal(await readout(page, 'q'), `(w, x, y, z) = ${tuple([Math.SQRT1_2, Math.SQRT1_2, 0, 0])}`);
       assert.equal(await readout(page, 'q'), coreQ([1, 0, 0], Math.PI / 2), 'as the core computes it');
       assert.equal(await readout(page, 'angle θ'), '1.5708 rad');
       const x90 = await canvasStats(page);
@@ -133,7 +128,7 @@ describe('axis-angle scene', () => {
       await typePoint(page, [1, 0, 0]);
       assert.equal(await readout(page, 'q'), '(w, x, y, z) = (0.5000, 0.5000, 0.5000, 0.5000)');
       assert.equal(await readout(page, 'image q p q⁻¹'), '(0.0000, 1.0000, 0.0000)');
-      assert.equal(await readout(page, 'axis v'), vec([1 / Math.sqrt(3), 1 / Math.sqrt(3), 1 / Math.sqrt(3)]));
+      assert.equal(await readout(page, 'axis v'), tuple([1 / Math.sqrt(3), 1 / Math.sqrt(3), 1 / Math.sqrt(3)]));
 
       // 180 degrees about y: q = j = (0, 0, 1, 0), x -> -x.
       await preset(page, 'y180');
@@ -183,7 +178,7 @@ describe('axis-angle scene', () => {
       assert.equal(await readout(page, 'axis v'), '(0.0000, 0.0000, 1.0000)');
       assert.equal(await readout(page, 'angle θ'), '90.00°');
       // q = (cos 45°, (0, 0, 1) sin 45°), listed x, y, z, w.
-      assert.equal(await readout(page, 'q'), `(x, y, z, w) = ${vec([0, 0, Math.SQRT1_2, Math.SQRT1_2])}`);
+      assert.equal(await readout(page, 'q'), `(x, y, z, w) = ${tuple([0, 0, Math.SQRT1_2, Math.SQRT1_2])}`);
       assert.equal(await readout(page, 'q'), coreQ([0, 0, 2], Math.PI / 2, 'xyzw'));
       assert.equal(await readout(page, 'image q p q⁻¹'), '(0.0000, 1.0000, 0.0000)', '90° about z takes x to y');
       const good = await canvasStats(page);
@@ -215,7 +210,7 @@ describe('axis-angle scene', () => {
       assert.equal(await readout(page, 'axis v'), '(0.0000, 0.0000, 1.0000)');
       await typeInto(page, 'angle', '-90');
       // -90° is kept as 630° (theta mod 4 pi): the same quaternion (cos(-45°), (0, 0, 1) sin(-45°)).
-      assert.equal(await readout(page, 'q'), `(x, y, z, w) = ${vec([0, 0, -Math.SQRT1_2, Math.SQRT1_2])}`);
+      assert.equal(await readout(page, 'q'), `(x, y, z, w) = ${tuple([0, 0, -Math.SQRT1_2, Math.SQRT1_2])}`);
       assert.match(await readout(page, 'angle θ'), /^630\.00° = 270\.00° \+ one full turn/);
       await assertNoProblems(page, problems, 'typed values');
     } finally {
@@ -256,7 +251,7 @@ describe('axis-angle scene', () => {
       await page.mouse.click(box.x + cx, box.y + cy);
       const [yaw, pitch] = [0.6, 0.45];
       const eye = [Math.sin(yaw) * Math.cos(pitch), Math.sin(pitch), Math.cos(yaw) * Math.cos(pitch)];
-      assert.equal(await readout(page, 'axis v'), vec(eye));
+      assert.equal(await readout(page, 'axis v'), tuple(eye));
       assert.equal(await page.inputValue('[data-field="axis-x"]'), String(Number(eye[0].toFixed(4))), 'the axis fields follow');
       assert.ok((await changed(page, reset, await canvasStats(page))) > 0.0005, 'the new axis is drawn');
 
@@ -266,7 +261,7 @@ describe('axis-angle scene', () => {
       await page.mouse.down();
       await page.mouse.move(box.x + cx + r, box.y + cy, { steps: 4 });
       await page.mouse.up();
-      assert.equal(await readout(page, 'axis v'), vec([Math.cos(yaw), 0, -Math.sin(yaw)]));
+      assert.equal(await readout(page, 'axis v'), tuple([Math.cos(yaw), 0, -Math.sin(yaw)]));
       await assertNoProblems(page, problems, 'dragging');
     } finally {
       await context.close();

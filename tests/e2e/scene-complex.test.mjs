@@ -7,7 +7,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 
-import { assertNoProblems, canvasStats, changed, openPage, readout, screenshot, startSuite, typeInto } from './harness.mjs';
+import { assertNoProblems, canvasStats, changed, f4, openPage, readout, screenshot, startSuite, typeInto } from './harness.mjs';
 
 let suite;
 let core;
@@ -24,8 +24,7 @@ after(async () => {
 
 /** "a + bi" as the readouts print it (4 decimals, no "-0.0000"). */
 function fc(re, im) {
-  const f = (v) => (Number(v.toFixed(4)) === 0 ? '0.0000' : v.toFixed(4));
-  return `${f(re)} ${im < 0 && f(im) !== '0.0000' ? '-' : '+'} ${f(Math.abs(im))}i`;
+  return `${f4(re)} ${im < 0 && f4(im) !== '0.0000' ? '-' : '+'} ${f4(Math.abs(im))}i`;
 }
 
 /** The core's product and quotient of a + bi and c + di, computed in node. */

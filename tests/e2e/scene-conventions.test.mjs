@@ -7,7 +7,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 
-import { assertNoProblems, canvasStats, changed, openPage, readout, screenshot, sleep, startSuite, typeInto } from './harness.mjs';
+import { assertNoProblems, canvasStats, changed, f4, openPage, readout, screenshot, sleep, startSuite, tuple, typeInto } from './harness.mjs';
 
 let suite;
 let core;
@@ -21,10 +21,6 @@ before(async () => {
 after(async () => {
   await suite?.stop();
 });
-
-/** `v` as the readouts show it with `digits` decimals (no "-0.0000"). */
-const f = (v, digits = 4) => (Number(v.toFixed(digits)) === 0 ? (0).toFixed(digits) : v.toFixed(digits));
-const vec = (v, digits = 4) => `(${v.map((c) => f(c, digits)).join(', ')})`;
 
 /** The message shown beside the field named `name`. */
 async function fieldMessage(page, name) {
@@ -55,9 +51,9 @@ describe('the Conventions scene', () => {
       const expected = R.transformPoint(1, 0, 0);
       q.free();
       R.free();
-      assert.equal(await readout(page, 'v′ = R_q v'), vec(expected));
-      assert.equal(await readout(page, 'v′ = v R_qᵀ'), vec(expected));
-      assert.equal(await readout(page, 'v′ = q v q⁻¹'), vec(expected));
+      assert.equal(await readout(page, 'v′ = R_q v'), tuple(expected));
+      assert.equal(await readout(page, 'v′ = v R_qᵀ'), tuple(expected));
+      assert.equal(await readout(page, 'v′ = q v q⁻¹'), tuple(expected));
       assert.match(await readout(page, 'difference'), /the same v′ up to rounding/);
       assert.match(await page.locator('[data-compare="wxyz"]').textContent(), /✓ chosen/);
       assert.doesNotMatch(await page.locator('[data-compare="xyzw"]').textContent(), /✓ chosen/);
@@ -78,10 +74,10 @@ describe('the Conventions scene', () => {
       // About z by theta: (x, y, 0) -> (x cos - y sin, x sin + y cos, 0), here (2, 1, 0), theta = 0.5.
       const [c, s] = [Math.cos(0.5), Math.sin(0.5)];
       const expected = [2 * c - s, 2 * s + c, 0];
-      assert.equal(await readout(page, 'v′ = R_q v'), vec(expected));
-      assert.equal(await readout(page, 'v′ = v R_qᵀ'), vec(expected));
+      assert.equal(await readout(page, 'v′ = R_q v'), tuple(expected));
+      assert.equal(await readout(page, 'v′ = v R_qᵀ'), tuple(expected));
       // q = (cos 0.25, 0, 0, sin 0.25).
-      assert.equal(await readout(page, 'q'), `(w, x, y, z) = ${vec([Math.cos(0.25), 0, 0, Math.sin(0.25)])}`);
+      assert.equal(await readout(page, 'q'), `(w, x, y, z) = ${tuple([Math.cos(0.25), 0, 0, Math.sin(0.25)])}`);
       const afterStats = await canvasStats(page);
       assert.ok((await changed(page, before, afterStats)) > 0.005, 'the picture changed');
       await assertNoProblems(page, problems, 'typing');
@@ -129,7 +125,7 @@ describe('the Conventions scene', () => {
   test('presets: 90° about z takes x to y, 90° about x takes y to z, q → −q keeps R_q and v′', async () => {
     const { context, page, problems } = await open();
     try {
-      const h = f(Math.SQRT1_2);
+      const h = f4(Math.SQRT1_2);
       await page.getByRole('button', { name: '90° about z (x → y)' }).click();
       assert.equal(await readout(page, 'q'), `(w, x, y, z) = (${h}, 0.0000, 0.0000, ${h})`);
       assert.equal(await readout(page, 'v′ = R_q v'), '(0.0000, 1.0000, 0.0000)');
@@ -138,7 +134,7 @@ describe('the Conventions scene', () => {
       await page.getByRole('button', { name: 'q → −q (θ + 360°)' }).click();
       assert.equal(await readout(page, 'q'), `(w, x, y, z) = (-${h}, 0.0000, 0.0000, -${h})`);
       assert.equal(await readout(page, 'v′ = v R_qᵀ'), '(0.0000, 1.0000, 0.0000)');
-      assert.equal(await readout(page, 'angle θ'), f(Math.PI / 2 + 2 * Math.PI) + ' rad');
+      assert.equal(await readout(page, 'angle θ'), f4(Math.PI / 2 + 2 * Math.PI) + ' rad');
       const after = await page.locator('.formula').textContent();
       assert.equal(after.replace(/^.*?Column/s, ''), formula.replace(/^.*?Column/s, ''), 'R_q and R_qᵀ do not change from q to −q');
       await page.getByRole('button', { name: '90° about x (y → z)' }).click();

@@ -5,21 +5,12 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 
-import { assertNoProblems, canvasStats, changed, openPage, readout, screenshot, startSuite, typeInto } from './harness.mjs';
+import { assertNoProblems, canvasStats, changed, openPage, quat, readout, screenshot, startSuite, typeInto } from './harness.mjs';
 import { initSync, Quaternion, slerp } from '../../web/pkg/quaternion_playground.js';
 
 initSync({ module: fs.readFileSync(new URL('../../web/pkg/quaternion_playground_bg.wasm', import.meta.url)) });
 
 const deg = (d) => (d * Math.PI) / 180;
-/** The readout format with the default settings: 4 decimals, no "-0.0000". */
-const f4 = (v) => (Number(v.toFixed(4)) === 0 ? '0.0000' : v.toFixed(4));
-const quat = (q) => {
-  try {
-    return `(${q.toArray().map(f4).join(', ')})`;
-  } finally {
-    q.free();
-  }
-};
 
 let suite;
 before(async () => {

@@ -7,7 +7,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 
-import { assertNoProblems, canvasStats, changed, openPage, readout, screenshot, sleep, startSuite, typeInto } from './harness.mjs';
+import { assertNoProblems, canvasStats, changed, f4, openPage, readout, screenshot, sleep, startSuite, tuple, typeInto } from './harness.mjs';
 
 let suite;
 let core;
@@ -21,10 +21,6 @@ before(async () => {
 after(async () => {
   await suite?.stop();
 });
-
-/** As the page's fmt: 4 decimals and no "-0.0000". */
-const f4 = (v) => (Number(v.toFixed(4)) === 0 ? '0.0000' : v.toFixed(4));
-const quat = (q) => `(${q.map(f4).join(', ')})`;
 
 async function open(options) {
   const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#slerp`, options);
@@ -63,8 +59,8 @@ describe('scene 5: interpolation', () => {
       // t = 1/2: Omega = 45 degrees, slerp = 45 degrees about x = (cos 22.5, sin 22.5, 0, 0);
       // |lerp| = cos(Omega/2) = cos 22.5 = 0.92388 < 1.
       const half = [Math.cos(Math.PI / 8), Math.sin(Math.PI / 8), 0, 0];
-      assert.equal(await readout(page, 'slerp(t)'), quat(half));
-      assert.equal(await readout(page, 'q_i(q_i⁻¹q_f)^t'), quat(half));
+      assert.equal(await readout(page, 'slerp(t)'), tuple(half));
+      assert.equal(await readout(page, 'q_i(q_i⁻¹q_f)^t'), tuple(half));
       assert.equal(await readout(page, '|lerp(t)|'), `${f4(Math.cos(Math.PI / 8))} < 1 * (not a unit quaternion)`);
       assert.match(await readout(page, 'Ω'), /^0\.7854 rad; rotation swept 2Ω = 1\.5708 rad$/);
       assert.match(await readout(page, 'slerp − power form'), /^max \|component\| = (\d\.\de-1[5-7]|0\.0e\+0)$/);
@@ -81,9 +77,9 @@ describe('scene 5: interpolation', () => {
       const expected = core.slerp(q0, q1, 0.25);
       try {
         assert.equal(await readout(page, 't'), '0.2500');
-        assert.equal(await readout(page, 'slerp(t)'), quat(expected.toArray()));
+        assert.equal(await readout(page, 'slerp(t)'), tuple(expected.toArray()));
         // By hand too: 22.5 degrees about x.
-        assert.equal(await readout(page, 'slerp(t)'), quat([Math.cos(Math.PI / 16), Math.sin(Math.PI / 16), 0, 0]));
+        assert.equal(await readout(page, 'slerp(t)'), tuple([Math.cos(Math.PI / 16), Math.sin(Math.PI / 16), 0, 0]));
       } finally {
         for (const q of [q0, q1, expected]) q.free();
       }
@@ -140,7 +136,7 @@ describe('scene 5: interpolation', () => {
       assert.equal(await readout(page, 'path'), 'long way: p1 = q1');
       assert.match(await readout(page, 'Ω'), /^2\.3562 rad; rotation swept 2Ω = 4\.7124 rad$/);
       // Halfway the long way: 135 degrees about z = (cos 67.5, 0, 0, sin 67.5).
-      assert.equal(await readout(page, 'slerp(t)'), quat([Math.cos((3 * Math.PI) / 8), 0, 0, Math.sin((3 * Math.PI) / 8)]));
+      assert.equal(await readout(page, 'slerp(t)'), tuple([Math.cos((3 * Math.PI) / 8), 0, 0, Math.sin((3 * Math.PI) / 8)]));
       assert.ok((await changed(page, before, await canvasStats(page))) > 0.005, 'the long path is drawn');
       await assertNoProblems(page, problems, 'shortest path');
     } finally {
@@ -152,7 +148,7 @@ describe('scene 5: interpolation', () => {
     const { context, page, problems } = await open();
     try {
       await preset(page, 'q to −q');
-      const q0 = quat([Math.SQRT1_2, Math.SQRT1_2, 0, 0]);
+      const q0 = tuple([Math.SQRT1_2, Math.SQRT1_2, 0, 0]);
       assert.equal(await readout(page, 'lerp(t)'), '(0.0000, 0.0000, 0.0000, 0.0000)');
       assert.match(await readout(page, '|lerp(t)|'), /^0\.0000 \* \(lerp passes through the zero quaternion/);
       assert.match(await readout(page, 'lerp speed'), /undefined/);
@@ -160,7 +156,7 @@ describe('scene 5: interpolation', () => {
       assert.equal(await readout(page, 'slerp speed'), '0.0000 rad per unit t');
       await page.locator('[data-field="shortest"]').uncheck();
       // The long way: half way round a full turn about body x, q0 i = (-1/sqrt 2, 1/sqrt 2, 0, 0).
-      assert.equal(await readout(page, 'slerp(t)'), quat([-Math.SQRT1_2, Math.SQRT1_2, 0, 0]));
+      assert.equal(await readout(page, 'slerp(t)'), tuple([-Math.SQRT1_2, Math.SQRT1_2, 0, 0]));
       assert.equal(await readout(page, 'slerp speed'), `${f4(2 * Math.PI)} rad per unit t`);
       await page.locator('[data-field="follow"]').selectOption('lerp');
       await assertNoProblems(page, problems, 'q to -q');
