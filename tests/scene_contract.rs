@@ -6,86 +6,12 @@
 
 mod common;
 
-use std::fmt::Debug;
-
-use quaternion_playground::record::{Field, Record, Refusal, Value};
+use common::contract::*;
+use quaternion_playground::record::Field;
 use quaternion_playground::scenes::Scene;
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
-
-/// The generic half of the contract for scene `S`, with `given` a state that differs from the
-/// defaults in every field (values as a student would type them: unnormalized, unwrapped).
-fn contract_holds<S: Scene>(given: S::State)
-where
-    S::State: Debug,
-{
-    let fresh = S::default();
-    assert_eq!(
-        S::defaults(),
-        fresh.state(),
-        "defaults() is a new scene's state"
-    );
-    let mut s = S::default();
-    let refused = s.set_state(s.state().into());
-    assert_eq!(
-        refused,
-        Vec::<Refusal>::new(),
-        "a scene takes its own state"
-    );
-    assert_eq!(s.state(), fresh.state(), "and applying it changes nothing");
-
-    let mut s = S::default();
-    let refused = s.set_state(given.clone().into());
-    assert_eq!(
-        refused,
-        Vec::<Refusal>::new(),
-        "every field of the given state is taken"
-    );
-    assert_eq!(s.state(), given, "the state comes back exactly as given");
-    // The values as JS sees them, and back.
-    let value = given.to_value();
-    assert_eq!(S::State::from_value(value).expect("reads back"), given);
-}
-
-/// A refusal of `name` with a message containing `words`, and the state before kept.
-fn refuses<S: Scene>(s: &mut S, patch: S::Patch, name: &str, words: &str)
-where
-    S::State: Debug,
-{
-    let before = s.state();
-    let refused = s.set_state(patch);
-    assert_eq!(refused.len(), 1, "one refusal: {refused:?}");
-    assert_eq!(refused[0].name, name);
-    assert!(
-        refused[0].message.contains(words),
-        "the message {:?} says {words:?}",
-        refused[0].message
-    );
-    assert_eq!(s.state(), before, "the value before stays");
-}
-
-/// The declaration's fields as `name: type` pairs, in order.
-fn declared_fields<R: Record>() -> Vec<String> {
-    let d = R::DECLARATION;
-    let body = d
-        .strip_prefix(&format!("export interface {} {{", R::NAME))
-        .and_then(|b| b.strip_suffix(" }"))
-        .unwrap_or_else(|| panic!("not an interface declaration: {d}"));
-    body.split(';')
-        .map(str::trim)
-        .filter(|f| !f.is_empty())
-        .map(String::from)
-        .collect()
-}
-
-/// The names a record's value carries, in order.
-fn value_names(v: &Value) -> Vec<&'static str> {
-    match v {
-        Value::Record(fields) => fields.iter().map(|(n, _)| *n).collect(),
-        other => panic!("not a record: {other:?}"),
-    }
-}
 
 mod slerp {
     use super::*;
@@ -108,12 +34,12 @@ mod slerp {
 
     #[wasm_bindgen_test(unsupported = test)]
     fn the_state_comes_back_exactly_as_given() {
-        contract_holds::<Interpolation>(given());
+        contract_holds::<SlerpScene>(given());
     }
 
     #[wasm_bindgen_test(unsupported = test)]
     fn the_defaults_are_30_degrees_about_z_to_150_about_1_1_0_at_t_0_3() {
-        let d = Interpolation::defaults();
+        let d = SlerpScene::defaults();
         assert_eq!(d.start, [0.0, 0.0, 1.0, 30f64.to_radians()]);
         assert_eq!(d.end, [1.0, 1.0, 0.0, 150f64.to_radians()]);
         assert_eq!((d.t, d.shortest, d.play), (0.3, true, true));
@@ -125,7 +51,7 @@ mod slerp {
 
     #[wasm_bindgen_test(unsupported = test)]
     fn a_zero_axis_or_an_unknown_choice_is_refused_by_name_and_the_value_stays() {
-        let mut s = Interpolation::default();
+        let mut s = SlerpScene::default();
         let zero = SlerpPatch {
             start: Some([0.0, 0.0, 0.0, 1.0]),
             ..Default::default()
@@ -150,7 +76,7 @@ mod slerp {
 
     #[wasm_bindgen_test(unsupported = test)]
     fn one_bad_field_does_not_stop_the_others() {
-        let mut s = Interpolation::default();
+        let mut s = SlerpScene::default();
         let refused = s.set_state(SlerpPatch {
             start: Some([0.0, 0.0, 0.0, 1.0]),
             t: Some(0.9),
@@ -158,14 +84,14 @@ mod slerp {
         });
         assert_eq!(refused.len(), 1);
         assert_eq!(s.state().t, 0.9);
-        assert_eq!(s.state().start, Interpolation::defaults().start);
+        assert_eq!(s.state().start, SlerpScene::defaults().start);
     }
 
     #[wasm_bindgen_test(unsupported = test)]
     fn the_readouts_of_90_degrees_about_x_at_half_way_are_45_degrees_about_x() {
         // slerp(1, (cos 45°, sin 45°, 0, 0), 1/2) = (cos 22.5°, sin 22.5°, 0, 0); Omega = 45°
         // (half the 90° rotation); the weights are sin(Omega/2)/sin(Omega) each.
-        let mut s = Interpolation::default();
+        let mut s = SlerpScene::default();
         let refused = s.set_state(SlerpPatch {
             start: Some([1.0, 0.0, 0.0, 0.0]),
             end: Some([1.0, 0.0, 0.0, std::f64::consts::FRAC_PI_2]),

@@ -17,8 +17,8 @@ use wasm_bindgen_test::*;
 wasm_bindgen_test_configure!(run_in_browser);
 
 /// From the identity to `angle` about `axis`, tracing the tip of body `traced`.
-fn scene(axis: DVec3, angle: f64, traced: usize) -> Interpolation {
-    let mut s = Interpolation::default();
+fn scene(axis: DVec3, angle: f64, traced: usize) -> SlerpScene {
+    let mut s = SlerpScene::default();
     s.set_start(DVec3::X, 0.0).expect("identity");
     s.set_end(axis, angle).expect("end");
     assert!(s.set_traced(traced));
@@ -81,7 +81,7 @@ fn raw_lerp_halfway_is_shorter_than_one_by_cos_half_omega() {
 fn lerp_and_nlerp_trace_the_same_points_because_a_non_unit_q_rotates_as_q_over_its_norm() {
     let mut rng = Rng::new(5);
     for _ in 0..50 {
-        let mut s = Interpolation::default();
+        let mut s = SlerpScene::default();
         s.set_start(rng.direction(), rng.range(-PI, PI))
             .expect("start");
         s.set_end(rng.direction(), rng.range(-PI, PI)).expect("end");
@@ -199,7 +199,7 @@ fn from_q_to_minus_q_lerp_passes_through_zero_shortest_stands_still_long_way_tur
     // taken out before the sin and cos). lerp(1/2) = (q0 + q1)/2 = 0. Shortest: p1 = -q1 = q0,
     // Omega = 0, so slerp(t) = q0 for every t. Long way: p1 = q1 = -p0, and slerp turns about
     // body x: cos(pi t) p0 + sin(pi t) p0 i, a full turn of 360 degrees (pi at t = 1/2).
-    let mut s = Interpolation::default();
+    let mut s = SlerpScene::default();
     s.set_start(DVec3::X, FRAC_PI_2).expect("start");
     s.set_end(DVec3::X, FRAC_PI_2 + TAU).expect("end");
     assert_quat("q1 = -q0 exactly", s.q1(), neg(s.q0()), 0.0);
@@ -278,7 +278,7 @@ fn orientations_1e_minus_8_rad_apart_interpolate_exactly_without_nan() {
     // 90 degrees and 90 degrees + 1e-8 rad about x: Omega is half the rotation between them,
     // 5e-9 (to the rounding of pi/2 + 1e-8, about 2e-16); halfway is pi/2 + 5e-9 rad about x.
     // acos(p0 . p1) would give 0 here: the dot product rounds to 1.
-    let mut s = Interpolation::default();
+    let mut s = SlerpScene::default();
     s.set_start(DVec3::X, FRAC_PI_2).expect("start");
     s.set_end(DVec3::X, FRAC_PI_2 + 1e-8).expect("end");
     s.set_t(0.5).expect("t");
@@ -302,7 +302,7 @@ fn orientations_1e_minus_8_rad_apart_interpolate_exactly_without_nan() {
 fn the_two_forms_of_slerp_agree_to_about_1e_16_and_match_glam() {
     let mut rng = Rng::new(55);
     for _ in 0..SWEEP {
-        let mut s = Interpolation::default();
+        let mut s = SlerpScene::default();
         s.set_start(rng.direction(), rng.range(-TAU, TAU))
             .expect("start");
         s.set_end(rng.direction(), rng.range(-TAU, TAU))
@@ -331,7 +331,7 @@ fn the_two_forms_of_slerp_agree_to_about_1e_16_and_match_glam() {
 fn start_and_end_are_the_lectures_axis_angle_quaternion() {
     // (cos(theta/2), v sin(theta/2)) with v normalized: 120 degrees about (1, 1, 1) is
     // (cos 60, sin 60 / sqrt 3 (1, 1, 1)) = (1/2, 1/2, 1/2, 1/2). glam as an oracle too.
-    let mut s = Interpolation::default();
+    let mut s = SlerpScene::default();
     s.set_start(DVec3::new(2.0, 2.0, 2.0), TAU / 3.0)
         .expect("start");
     assert_quat("q0", s.q0(), quaternion(0.5, 0.5, 0.5, 0.5), 1e-15);
@@ -347,7 +347,7 @@ fn start_and_end_are_the_lectures_axis_angle_quaternion() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn bad_input_is_refused_with_a_message_and_the_last_good_state_stays() {
-    let mut s = Interpolation::default();
+    let mut s = SlerpScene::default();
     let before = s;
     assert_eq!(s.set_end(DVec3::ZERO, 1.0), Err(MathError::ZeroAxis));
     assert_eq!(
@@ -376,7 +376,7 @@ fn bad_input_is_refused_with_a_message_and_the_last_good_state_stays() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn play_sweeps_t_back_and_forth_a_quarter_per_second() {
-    let mut s = Interpolation::default();
+    let mut s = SlerpScene::default();
     s.set_t(0.9).expect("t");
     s.advance(1.0).expect("dt"); // 0.9 + 0.25 = 1.15, reflected to 0.85
     assert_close("bounced at 1", s.t(), 0.85, 1e-15);
@@ -390,7 +390,7 @@ fn play_sweeps_t_back_and_forth_a_quarter_per_second() {
 fn dragging_turns_the_end_about_the_screen_axes_and_keeps_its_sign() {
     // With the camera looking along -z (yaw 0, pitch 0) the screen's up axis is world y: a drag
     // to the right by 0.3 rad turns the identity into 0.3 rad about y.
-    let mut s = Interpolation::default();
+    let mut s = SlerpScene::default();
     let c = s.camera();
     s.camera_mut().orbit(-c.yaw, -c.pitch).expect("orbit");
     assert_eq!((s.camera().yaw, s.camera().pitch), (0.0, 0.0));
@@ -424,19 +424,19 @@ fn axis_angle_from_minus_q_is_an_angle_past_180_degrees() {
     // -q for 90 degrees about z = (-cos 45, 0, 0, -sin 45): vector part along -z, w < 0, so
     // theta = 2 atan2(sin 45, -cos 45) = 270 degrees about -z; (cos 135, -z sin 135) = -q.
     let q = quaternion(FRAC_PI_4.cos(), 0.0, 0.0, FRAC_PI_4.sin());
-    let a = AxisAngle::from_quaternion(neg(q), DVec3::X).expect("nonzero");
+    let a = Orientation::from_quaternion(neg(q), DVec3::X).expect("nonzero");
     assert_vec3("axis -z", a.axis, -DVec3::Z, 1e-15);
     assert_close("270 degrees", a.angle, 1.5 * PI, 1e-15);
     assert_quat("gives back -q", a.quaternion(), neg(q), 1e-15);
     let minus_one =
-        AxisAngle::from_quaternion(quaternion(-1.0, 0.0, 0.0, 0.0), DVec3::Y).expect("-1");
+        Orientation::from_quaternion(quaternion(-1.0, 0.0, 0.0, 0.0), DVec3::Y).expect("-1");
     assert_eq!(
         (minus_one.axis, minus_one.angle),
         (DVec3::Y, TAU),
         "-1 is a full turn"
     );
     assert_eq!(
-        AxisAngle::from_quaternion(quaternion(0.0, 0.0, 0.0, 0.0), DVec3::X),
+        Orientation::from_quaternion(quaternion(0.0, 0.0, 0.0, 0.0), DVec3::X),
         Err(MathError::ZeroQuaternion {
             operation: "normalize"
         })
@@ -445,7 +445,7 @@ fn axis_angle_from_minus_q_is_an_angle_past_180_degrees() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_frame_is_sorted_far_to_near_with_a_legend_entry_per_method() {
-    let s = Interpolation::default();
+    let s = SlerpScene::default();
     let drawn = s.frame(640.0, 720.0, 1.0);
     assert!(
         drawn.windows(2).all(|w| w[0].depth >= w[1].depth),
@@ -489,7 +489,7 @@ fn the_frame_is_sorted_far_to_near_with_a_legend_entry_per_method() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn following_lerp_through_zero_says_there_is_no_rotation_to_show() {
-    let mut s = Interpolation::default();
+    let mut s = SlerpScene::default();
     s.set_start(DVec3::X, FRAC_PI_2).expect("start");
     s.set_end(DVec3::X, FRAC_PI_2 + TAU).expect("end");
     s.set_t(0.5).expect("t");
@@ -501,7 +501,7 @@ fn following_lerp_through_zero_says_there_is_no_rotation_to_show() {
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
-    use quaternion_playground::bindings::SlerpScene;
+    use quaternion_playground::bindings::SlerpScene as SlerpClass;
     use web_sys::CanvasRenderingContext2d;
 
     const W: f64 = 400.0;
@@ -514,10 +514,10 @@ mod in_the_browser {
     #[wasm_bindgen_test]
     fn the_scene_class_draws_the_slerp_dot_at_the_current_t() {
         let ctx = canvas();
-        let scene = SlerpScene::new(ctx.clone(), W, H, 1.0).expect("scene");
+        let scene = SlerpClass::new(ctx.clone(), W, H, 1.0).expect("scene");
         scene.draw().expect("draws");
         // The same default state, natively: where the slerp dot of the current t lands.
-        let s = Interpolation::default();
+        let s = SlerpScene::default();
         let p = s.traced_point(Method::Slerp, s.t()).expect("point");
         let camera = s.camera();
         assert!(

@@ -5,7 +5,7 @@ use wasm_bindgen::prelude::*;
 
 use super::js_error;
 use super::scene_class::scene_class;
-use crate::scenes::slerp::{Interpolation, SlerpReadouts, SlerpState, Which};
+use crate::scenes::slerp::{self as scene, SlerpReadouts, SlerpState, Which};
 
 scene_class! {
     /// The interpolation scene: a start and an end orientation (axis and angle), the paths that
@@ -15,7 +15,7 @@ scene_class! {
     /// Conventions: radians; quaternions as `[w, x, y, z]`; `t` in [0, 1].
     /// Example: `s.setState({ start: [1, 0, 0, 0], end: [1, 0, 0, Math.PI / 2], t: 0.5 });
     /// s.readouts().slerp` is `[cos(pi/8), sin(pi/8), 0, 0]`, 45 degrees about x.
-    SlerpScene(Interpolation) {
+    SlerpScene(scene::SlerpScene) {
         state: SlerpStateJs = "SlerpState",
         patch: SlerpPatchJs = "Partial<SlerpState>",
         readouts: SlerpReadoutsJs = "SlerpReadouts",

@@ -95,7 +95,7 @@ pub const SWEEP_PER_SECOND: f64 = 0.25;
 pub const MARKS: usize = 10;
 /// Half the step of the central finite difference of the rotation angle.
 pub const SPEED_STEP: f64 = 1e-4;
-/// Below this `|q|` the angular speed is not computed (see [`Interpolation::angular_speed`]).
+/// Below this `|q|` the angular speed is not computed (see [`SlerpScene::angular_speed`]).
 pub const NEAR_ZERO: f64 = 1e-2;
 /// Speeds below this (rad per unit t) are rounding noise for the plot's scale: a component
 /// carries about 1e-16, and a difference over 2e-4 of t turns that into at most about 1e-10.
@@ -103,20 +103,20 @@ pub const SPEED_NOISE: f64 = 1e-9;
 
 /// An orientation as a unit axis and an angle in radians: `q = (cos(theta/2), v sin(theta/2))`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AxisAngle {
+pub struct Orientation {
     /// The unit axis.
     pub axis: DVec3,
     /// The angle in radians (any finite value; `theta + 2 pi` is the same rotation as `-q`).
     pub angle: f64,
 }
 
-impl AxisAngle {
+impl Orientation {
     /// The axis (normalized) and angle; errors: the zero axis gives [`MathError::ZeroAxis`], NaN
     /// or infinity [`MathError::NotFinite`].
-    pub fn new(axis: DVec3, angle: f64) -> MathResult<AxisAngle> {
+    pub fn new(axis: DVec3, angle: f64) -> MathResult<Orientation> {
         let axis = axis_direction(axis)?;
         finite("the angle", angle)?;
-        Ok(AxisAngle { axis, angle })
+        Ok(Orientation { axis, angle })
     }
 
     /// The unit quaternion `(cos(theta/2), v sin(theta/2))`.
@@ -140,7 +140,7 @@ impl AxisAngle {
     /// The axis and angle of `q / |q|` keeping its sign: `theta = 2 atan2(|v|, w)` in [0, 2 pi],
     /// so `w < 0` gives an angle above pi and `rotation_axis` gives back `q` itself, not `-q`.
     /// With no vector part (`q = +-1`) the axis is `fallback`. Errors: `q = 0`.
-    pub fn from_quaternion(q: DQuat, fallback: DVec3) -> MathResult<AxisAngle> {
+    pub fn from_quaternion(q: DQuat, fallback: DVec3) -> MathResult<Orientation> {
         let q = normalize(q)?;
         let v = vector_part(q);
         let length = vector_length(v);
@@ -150,9 +150,9 @@ impl AxisAngle {
             } else {
                 std::f64::consts::TAU
             };
-            return AxisAngle::new(fallback, angle);
+            return Orientation::new(fallback, angle);
         }
-        AxisAngle::new(v / length, 2.0 * length.atan2(q.w))
+        Orientation::new(v / length, 2.0 * length.atan2(q.w))
     }
 }
 
@@ -175,9 +175,9 @@ pub fn rotation_between(a: DQuat, b: DQuat) -> Option<f64> {
 
 /// The state of the interpolation scene.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Interpolation {
-    start: AxisAngle,
-    end: AxisAngle,
+pub struct SlerpScene {
+    start: Orientation,
+    end: Orientation,
     /// The start and end as given: axis x, y, z (any nonzero length) and angle, radians.
     start_given: [f64; 4],
     end_given: [f64; 4],
@@ -215,16 +215,16 @@ pub fn default_camera() -> Camera {
     }
 }
 
-impl Default for Interpolation {
+impl Default for SlerpScene {
     /// Start 30 degrees about z, end 150 degrees about (1, 1, 0); `t = 0.3`; shortest path; the
     /// cube follows slerp; the tip of the body y axis is traced.
-    fn default() -> Interpolation {
-        Interpolation {
-            start: AxisAngle {
+    fn default() -> SlerpScene {
+        SlerpScene {
+            start: Orientation {
                 axis: DVec3::Z,
                 angle: 30f64.to_radians(),
             },
-            end: AxisAngle {
+            end: Orientation {
                 axis: DVec3::new(1.0, 1.0, 0.0).normalize(),
                 angle: 150f64.to_radians(),
             },
@@ -243,26 +243,26 @@ impl Default for Interpolation {
     }
 }
 
-impl Interpolation {
+impl SlerpScene {
     /// Sets the start orientation (axis normalized; angle in radians). On error it stays.
     pub fn set_start(&mut self, axis: DVec3, angle: f64) -> MathResult<()> {
-        self.start = AxisAngle::new(axis, angle)?;
+        self.start = Orientation::new(axis, angle)?;
         self.start_given = [axis.x, axis.y, axis.z, angle];
         Ok(())
     }
 
     /// Sets the end orientation (axis normalized; angle in radians). On error it stays.
     pub fn set_end(&mut self, axis: DVec3, angle: f64) -> MathResult<()> {
-        self.end = AxisAngle::new(axis, angle)?;
+        self.end = Orientation::new(axis, angle)?;
         self.end_given = [axis.x, axis.y, axis.z, angle];
         Ok(())
     }
 
-    pub fn start(&self) -> AxisAngle {
+    pub fn start(&self) -> Orientation {
         self.start
     }
 
-    pub fn end(&self) -> AxisAngle {
+    pub fn end(&self) -> Orientation {
         self.end
     }
 
@@ -383,7 +383,7 @@ impl Interpolation {
             Which::Start => self.start,
             Which::End => self.end,
         };
-        let new = AxisAngle::from_quaternion(hamilton_product(d, old.quaternion()), old.axis)?;
+        let new = Orientation::from_quaternion(hamilton_product(d, old.quaternion()), old.axis)?;
         let given = [new.axis.x, new.axis.y, new.axis.z, new.angle];
         match which {
             Which::Start => (self.start, self.start_given) = (new, given),
@@ -986,7 +986,7 @@ crate::record! {
     }
 }
 
-impl Interpolation {
+impl SlerpScene {
     fn set_orientation(&mut self, which: Which, given: [f64; 4]) -> MathResult<()> {
         let [x, y, z, angle] = given;
         for v in given {
@@ -1005,7 +1005,7 @@ impl Interpolation {
     }
 }
 
-impl crate::scenes::Scene for Interpolation {
+impl crate::scenes::Scene for SlerpScene {
     type State = SlerpState;
     type Patch = SlerpPatch;
     type Readouts = SlerpReadouts;
@@ -1094,11 +1094,11 @@ impl crate::scenes::Scene for Interpolation {
     }
 
     fn advance(&mut self, dt: f64) -> MathResult<()> {
-        Interpolation::advance(self, dt)
+        SlerpScene::advance(self, dt)
     }
 
     fn frame(&self, view: &crate::picture::Viewport) -> MathResult<Vec<Drawn>> {
-        Ok(Interpolation::frame(
+        Ok(SlerpScene::frame(
             self,
             view.width,
             view.height,

@@ -2,6 +2,8 @@
 //! same cases), random inputs, and comparisons that print the actual difference on failure.
 #![allow(dead_code)]
 
+pub mod contract;
+
 use glam::{DMat4, DQuat, DVec3};
 use quaternion_playground::picture::{Drawn, Shape};
 use quaternion_playground::quaternion::{components, quaternion};
