@@ -134,6 +134,83 @@ mod slerp {
     }
 }
 
+mod calculator {
+    use super::*;
+    use quaternion_playground::scenes::calculator::*;
+
+    fn given() -> CalculatorState {
+        CalculatorState {
+            source: "p q\n# a comment\n(1 + 2i)".into(),
+            p: "(1 + k)/sqrt(2)".into(),
+            q: "  3i ".into(),
+            decimals: "10".into(),
+        }
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_state_comes_back_exactly_as_typed() {
+        contract_holds::<CalculatorScene>(given());
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn p_and_q_are_the_values_of_their_expressions() {
+        // p = 1 + i + 2j and q = 2 + j + k by default (the algebra scene's); 2i(1 + j) = 2i + 2k
+        // since i j = k.
+        let mut s = CalculatorScene::default();
+        assert_eq!(s.readouts().p, [1.0, 1.0, 2.0, 0.0]);
+        assert_eq!(s.readouts().q, [2.0, 0.0, 1.0, 1.0]);
+        assert!(s
+            .set_state(CalculatorPatch {
+                q: Some("2i (1 + j)".into()),
+                decimals: Some("2".into()),
+                ..Default::default()
+            })
+            .is_empty());
+        assert_eq!(s.readouts().q, [0.0, 2.0, 0.0, 2.0]);
+        assert_eq!(s.readouts().digits, 2.0);
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn a_factor_that_does_not_evaluate_is_refused_and_the_one_before_stays() {
+        let mut s = CalculatorScene::default();
+        let bad = CalculatorPatch {
+            q: Some("1 +".into()),
+            ..Default::default()
+        };
+        refuses(&mut s, bad, "q", "column 4");
+        let vector = CalculatorPatch {
+            p: Some("vec(1 + 2i + 3j)".into()),
+            ..Default::default()
+        };
+        refuses(&mut s, vector, "p", "not a vector");
+        let digits = CalculatorPatch {
+            decimals: Some("7".into()),
+            ..Default::default()
+        };
+        refuses(&mut s, digits, "decimals", "one of 0, 1, 2");
+        assert_eq!(s.readouts().q, [2.0, 0.0, 1.0, 1.0]);
+    }
+}
+
+mod benchmark {
+    use super::*;
+    use quaternion_playground::scenes::benchmark::*;
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_n_chosen_comes_back_and_an_unknown_n_is_refused() {
+        contract_holds::<BenchmarkScene>(BenchmarkState { n: "65536".into() });
+        assert_eq!(BenchmarkScene::defaults().n, "4096");
+        let mut s = BenchmarkScene::default();
+        let bad = BenchmarkPatch {
+            n: Some("1000".into()),
+            ..Default::default()
+        };
+        refuses(&mut s, bad, "n", "64, 4096, 65536");
+        assert_eq!(s.readouts().n, 4096.0);
+        assert_eq!(s.readouts().bar_count, 0.0);
+    }
+}
+
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use js_sys::{Array, Object, Reflect};

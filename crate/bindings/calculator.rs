@@ -5,6 +5,7 @@ use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
 use super::array;
+use super::scene_class::scene_class;
 use crate::calculator::{self, CalcError, Evaluation, Step, Value};
 use crate::complex::Complex;
 use crate::quaternion::quaternion;
@@ -178,4 +179,20 @@ pub fn calculator_functions() -> Result<Array, JsValue> {
         list.push(&o.into());
     }
     Ok(list)
+}
+
+scene_class! {
+    /// The calculator scene: the typed source, the scene's `p` and `q` (expressions) and the
+    /// decimals shown; the canvas is the algebra scene's bar chart of `p`, `q`, `pq` and `qp`.
+    /// The page evaluates the source with `evaluate(state.source, { p, q }, digits)`, taking
+    /// `p`, `q` and `digits` from `readouts()`.
+    CalculatorScene(crate::scenes::calculator::CalculatorScene) {
+        state: CalculatorStateJs = "CalculatorState",
+        patch: CalculatorPatchJs = "Partial<CalculatorState>",
+        readouts: CalculatorReadoutsJs = "CalculatorReadouts",
+        records: [
+            crate::scenes::calculator::CalculatorState,
+            crate::scenes::calculator::CalculatorReadouts,
+        ],
+    }
 }

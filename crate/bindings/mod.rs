@@ -41,7 +41,7 @@ pub use batch::{
     wasm_memory, QuaternionBatch,
 };
 pub use benchmark::BenchmarkScene;
-pub use calculator::{calculator_functions, evaluate};
+pub use calculator::{calculator_functions, evaluate, CalculatorScene};
 pub use complex_plane::ComplexPlaneScene;
 pub use conventions::ConventionsScene;
 pub use gimbal::GimbalScene;

@@ -13,7 +13,8 @@
 //! - `readouts(): XReadouts`: every number the page shows, named;
 //! - `frame(dt)`: advances the animation by `dt` seconds and draws; `draw()` draws only;
 //! - `orbit(dYaw, dPitch)`: turns the camera (radians; throws in scenes without one);
-//! - `setDegrees(on)`: canvas labels in degrees or radians (the page's angle unit);
+//! - `setDegrees(on)`, `setComponentOrder("wxyz" | "xyzw")`: how canvas labels read (the
+//!   page's settings);
 //! - `resize(width, height, pixelRatio)`, `setEmphasis(e)` (1 normally, 1.7 in a lecture hall).
 //!
 //! Everything that crosses is a plain JavaScript value: nothing to `free()` but the class.
@@ -129,6 +130,19 @@ macro_rules! scene_class {
             #[wasm_bindgen(js_name = setDegrees)]
             pub fn set_degrees(&mut self, degrees: bool) {
                 $crate::scenes::Scene::set_degrees(&mut self.scene, degrees);
+            }
+
+            /// Labels on the canvas in the component order `"wxyz"` (the lecture's) or `"xyzw"`.
+            /// Throws for any other text.
+            #[wasm_bindgen(js_name = setComponentOrder)]
+            pub fn set_component_order(&mut self, order: &str) -> Result<(), wasm_bindgen::JsError> {
+                match order {
+                    "wxyz" | "xyzw" => {
+                        $crate::scenes::Scene::set_xyzw(&mut self.scene, order == "xyzw");
+                        Ok(())
+                    }
+                    _ => Err(wasm_bindgen::JsError::new("the component order must be \"wxyz\" or \"xyzw\"")),
+                }
             }
 
             /// Call after the canvas box changed size; the caller sets the canvas's pixel size

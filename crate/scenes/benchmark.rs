@@ -1,4 +1,4 @@
-//! The benchmark scene as pure math: groups of bars (one group per workload, one bar per peer)
+//! The benchmark scene (`benchmark`) as pure math: its state (the N chosen), groups of bars (one group per workload, one bar per peer)
 //! and the shapes that draw them. The page measures (web/lib/bench-suite.js) and hands the
 //! times over; this module checks them and lays the chart out.
 //!
@@ -231,5 +231,84 @@ fn digits(ns: f64) -> String {
 fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Shape {
     Shape::Polygon {
         points: vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]],
+    }
+}
+
+/// The sizes N a comparison can run with (items per call), as link values.
+pub const SIZES: [&str; 3] = ["64", "4096", "65536"];
+
+crate::record! {
+    /// The benchmark scene's state as given: the N chosen (a link never starts a run).
+    pub struct BenchmarkState, patch BenchmarkPatch {
+        /// Items per call: one of [`SIZES`].
+        n: String => "n",
+    }
+}
+
+crate::record! {
+    /// What the page reads back.
+    pub struct BenchmarkReadouts {
+        /// N as a number.
+        n: f64 => "n",
+        /// How many bars the chart has, measured or not.
+        bar_count: f64 => "barCount",
+    }
+}
+
+/// The benchmark scene: the N chosen and the chart of the last run (the measurements come from
+/// the page; they are shown, not state).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BenchmarkScene {
+    n: usize,
+    /// The bars; the page fills them as it measures.
+    pub chart: BarChart,
+}
+
+impl Default for BenchmarkScene {
+    /// N = 4096; no bars.
+    fn default() -> BenchmarkScene {
+        BenchmarkScene {
+            n: 4096,
+            chart: BarChart::default(),
+        }
+    }
+}
+
+impl crate::scenes::Scene for BenchmarkScene {
+    type State = BenchmarkState;
+    type Patch = BenchmarkPatch;
+    type Readouts = BenchmarkReadouts;
+
+    fn state(&self) -> BenchmarkState {
+        BenchmarkState {
+            n: self.n.to_string(),
+        }
+    }
+
+    fn set_state(&mut self, patch: BenchmarkPatch) -> Vec<crate::record::Refusal> {
+        let mut r = crate::scenes::Refusals::default();
+        if let Some(n) = patch.n {
+            match crate::scenes::choice_index("N", &SIZES, &n) {
+                Ok(i) => self.n = SIZES[i].parse().unwrap_or(4096),
+                Err(e) => r.say("n", e),
+            }
+        }
+        r.into_vec()
+    }
+
+    fn readouts(&self) -> BenchmarkReadouts {
+        BenchmarkReadouts {
+            n: self.n as f64,
+            bar_count: self
+                .chart
+                .groups
+                .iter()
+                .map(|g| g.bars.len())
+                .sum::<usize>() as f64,
+        }
+    }
+
+    fn frame(&self, view: &crate::picture::Viewport) -> MathResult<Vec<Drawn>> {
+        Ok(self.chart.frame(view.width, view.height, view.emphasis))
     }
 }

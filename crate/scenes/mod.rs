@@ -9,6 +9,7 @@
 pub mod algebra;
 pub mod axis_angle;
 pub mod benchmark;
+pub mod calculator;
 pub mod complex_plane;
 pub mod conventions;
 pub mod gimbal;
@@ -71,6 +72,10 @@ pub trait Scene: Default {
     /// Labels on the canvas in degrees (`true`) or radians: the page's angle unit. It is a
     /// setting of the reader, not part of the state.
     fn set_degrees(&mut self, _degrees: bool) {}
+
+    /// Labels on the canvas list quaternion components as (x, y, z, w) (`true`) or the
+    /// lecture's (w, x, y, z): the page's component order, also a setting of the reader.
+    fn set_xyzw(&mut self, _xyzw: bool) {}
 
     /// The state of a new scene: its defaults.
     fn defaults() -> Self::State {

@@ -1,7 +1,7 @@
 // The scene kit: what every scene repeats, written once. A scene file is a declaration,
 //
 //   export default defineScene({
-//     id: 'slerp', title, summary, intro, canvasLabel,
+//     id: 'slerp', title, summary, intro, canvasLabel,   // heading: the h2, if not the title
 //     coreClass: 'SlerpScene',                      // the core's scene class (crate/bindings)
 //     params: { t: param.number({ min: 0, max: 1 }), ... },   // how each link value is read
 //     controls: [control.slider('t', { label, min, max, step }), ...],
@@ -87,6 +87,8 @@ export function defineScene(spec) {
     id: spec.id,
     title: spec.title,
     summary: spec.summary,
+    /** The names of the link parameters (known before the core is loaded). */
+    paramNames: Object.keys(spec.params),
     /** The link parameters with the core's defaults (read once, after the core is loaded). */
     get params() {
       params ??= paramsWithDefaults(spec);
@@ -98,11 +100,15 @@ export function defineScene(spec) {
 
 function mountScene(spec, root, settings) {
   const f = createFormat(settings);
-  const ui = sceneLayout(root, { title: spec.title, intro: spec.intro, canvasLabel: spec.canvasLabel });
+  const ui = sceneLayout(root, { title: spec.heading ?? spec.title, intro: spec.intro, canvasLabel: spec.canvasLabel });
   const SceneClass = core[spec.coreClass];
   const { scene, fit } = attachScene(ui, SceneClass, settings);
   const unit = () => settings.get().angleUnit;
-  scene.setDegrees(unit() === 'deg');
+  const followSettings = () => {
+    scene.setDegrees(unit() === 'deg');
+    scene.setComponentOrder(settings.get().order);
+  };
+  followSettings();
   const showMessage = (message) => setText(ui.message, message);
   const hasPlay = Object.hasOwn(spec.params, 'play');
   const cleanups = [];
@@ -220,14 +226,14 @@ function mountScene(spec, root, settings) {
   cleanups.push(
     settings.subscribe(() => {
       scene.setEmphasis(emphasis(settings.get()));
-      scene.setDegrees(unit() === 'deg');
+      followSettings();
       refresh();
     }),
   );
   refresh();
   follow();
 
-  return {
+  const instance = {
     /** One update and draw, for measuring the frame time. */
     frame: () => scene.frame(1 / 60),
     /** The state for a link: the core's, as given. */
@@ -256,6 +262,8 @@ function mountScene(spec, root, settings) {
       scene.free();
     },
   };
+  // What a scene's setup exposes to scripts and tests (e.g. the benchmark's last results).
+  return Object.defineProperties(instance, Object.getOwnPropertyDescriptors(extra.expose ?? {}));
 }
 
 /** One control of a declaration, bound to the kit: `{ element, show(state, readouts) }`. */
