@@ -9,6 +9,8 @@ import { quote, describeParams } from './lib/state.js';
 import { createSettings } from './lib/settings.js';
 import { hostScene } from './lib/host.js';
 import { SCENES } from './scenes/index.js';
+import { formulasTypeset } from './lib/formula.js';
+import { startOffline } from './lib/offline.js';
 
 const nav = document.getElementById('scene-nav');
 const root = document.getElementById('scene-root');
@@ -141,7 +143,10 @@ async function main() {
     /** The link parameters of scene `id`, as plain data. */
     describe: (id) => describeParams(SCENES.find((s) => s.id === id)),
   };
+  // Ready once the formulas (KaTeX, loaded after the first frame) are typeset too.
+  await formulasTypeset();
   document.documentElement.dataset.ready = 'true';
+  startOffline();
 }
 
 main().catch((err) => {

@@ -18,6 +18,8 @@ import { hostScene } from './lib/host.js';
 import { quote } from './lib/state.js';
 import { parseOrigins, controlMessage, statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
+import { formulasTypeset } from './lib/formula.js';
+import { startOffline } from './lib/offline.js';
 
 const root = document.getElementById('scene-root');
 const status = document.getElementById('app-status');
@@ -68,7 +70,11 @@ async function main() {
     }
   }
   window.__qp = { scene: scene.id, host, messages: [...messages, ...shown] };
+  // Ready once the formulas (KaTeX, loaded after the first frame) are typeset too.
+  await formulasTypeset();
   document.documentElement.dataset.ready = 'true';
+  // The offline copy (not in a sandboxed frame, where service workers are not available).
+  startOffline();
 }
 
 main().catch((err) => {

@@ -15,6 +15,7 @@ import { hostScene, attributePairs } from './lib/host.js';
 import { paramsOf, quote } from './lib/state.js';
 import { statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
+import { formulasTypeset } from './lib/formula.js';
 
 const STYLE_URL = new URL('./style.css', import.meta.url).href;
 const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
@@ -130,6 +131,9 @@ export class QuatPlayground extends HTMLElement {
       console.error(err);
     }
     this.#show(messages);
+    // Ready once the formulas (KaTeX, loaded after the first frame) are typeset too.
+    await formulasTypeset();
+    if (generation !== this.#generation || !this.isConnected) return;
     this.dataset.ready = 'true';
     this.dispatchEvent(new CustomEvent('quat-playground-ready', { detail: { scene: scene.id } }));
   }

@@ -2,9 +2,37 @@
 // The WebAssembly core comes from ./pkg (wasm-pack --target web); its loader finds the .wasm
 // with `new URL('quaternion_playground_bg.wasm', import.meta.url)`, which Vite copies as an asset.
 import { defineConfig } from 'vite';
+import { VitePWA } from 'vite-plugin-pwa';
 import { fileURLToPath } from 'node:url';
 
 const here = (file) => fileURLToPath(new URL(file, import.meta.url));
+
+/**
+ * Starts the .wasm download with the page: a `<link rel="preload" as="fetch"
+ * type="application/wasm" crossorigin>` for the hashed .wasm, right after the CSP in each built
+ * page. Without it the fetch starts only once the scripts have arrived and run init(). The
+ * loader's own fetch (wasm-bindgen's init(): `fetch(new URL(...wasm, import.meta.url))`, CORS
+ * mode, same-origin credentials) matches the preload's URL, mode and credentials, so Chromium
+ * hands it the preloaded response: one request, compiled while it streams in.
+ */
+function preloadWasm() {
+  return {
+    name: 'qp-preload-wasm',
+    apply: 'build',
+    transformIndexHtml: {
+      order: 'post',
+      handler(html, ctx) {
+        const wasm = Object.values(ctx.bundle ?? {}).filter((file) => file.type === 'asset' && file.fileName.endsWith('.wasm'));
+        if (!wasm.length) return html;
+        const links = wasm.map((file) => `<link rel="preload" href="./${file.fileName}" as="fetch" type="application/wasm" crossorigin />`).join('\n    ');
+        const csp = html.match(/<meta\s+http-equiv="Content-Security-Policy"[^>]*>/);
+        if (!csp) return html.replace('</head>', `    ${links}\n  </head>`);
+        const at = csp.index + csp[0].length;
+        return `${html.slice(0, at)}\n    ${links}${html.slice(at)}`;
+      },
+    },
+  };
+}
 
 export default defineConfig({
   // Relative asset URLs, so dist/ works from any folder (a course site, GitHub Pages, a USB stick).
@@ -33,6 +61,34 @@ export default defineConfig({
       },
     },
   },
+  plugins: [
+    preloadWasm(),
+    // Offline after one visit: a Workbox service worker (dist/sw.js) that precaches every built
+    // file (lib/offline.js registers it from the playground's pages only). A new build gets a
+    // new sw.js; it waits until the reader chooses Reload, then replaces the old cache as a whole.
+    VitePWA({
+      strategies: 'generateSW',
+      injectRegister: false,
+      registerType: 'prompt',
+      manifest: false,
+      filename: 'sw.js',
+      workbox: {
+        cacheId: 'quaternion-playground',
+        globPatterns: ['**/*.{html,js,css,wasm}'],
+        // embed.html?scene=slerp&t=0.3 is embed.html: the query is for the page's script.
+        ignoreURLParametersMatching: [/.*/],
+        // The hashed assets are their own revision; the rest get a content hash in sw.js.
+        dontCacheBustURLsMatching: /^assets\//,
+        maximumFileSizeToCacheInBytes: 4 * 1024 * 1024,
+        cleanupOutdatedCaches: true,
+        clientsClaim: true,
+        skipWaiting: false,
+        navigateFallback: null,
+        inlineWorkboxRuntime: true,
+        sourcemap: false,
+      },
+    }),
+  ],
   // The benchmark's JS peer libraries are imported lazily (import() in lib/bench-suite.js).
   // Listing them here makes the dev server pre-bundle them at start-up, instead of discovering
   // them at the first import() and reloading the page to re-optimize.
