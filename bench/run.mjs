@@ -4,9 +4,11 @@
 //
 // Steps: production builds of the page, alone and with the benchmark page (vite build to
 // temporary folders, served by vite preview); bench.html, which loads one WASM module and runs each
-// workload of web/lib/bench-suite.js on request; each scene of index.html for its first frame
-// and its frame times; the sizes of the .wasm and the JS; bench/native.json from
-// `cargo bench --bench native` (run by the Makefile first).
+// workload of web/lib/bench-suite.js on request; each scene of index.html for its frame times;
+// cold loads of the built page as a visitor meets them (bench/load.mjs: every scene as
+// index.html and as embed.html, served with gzip, unthrottled and with Lighthouse's mobile
+// throttling; first frame, bytes before it, the request waterfall); the sizes of the .wasm and
+// the JS; bench/native.json from `cargo bench --bench native` (run by the Makefile first).
 // `node bench/run.mjs --quick` runs a much smaller version (for trying the script out);
 // `--readme-only` re-renders the tables from the last bench/results.json.
 import fs from 'node:fs';
@@ -16,6 +18,7 @@ import zlib from 'node:zlib';
 import { execSync } from 'node:child_process';
 
 import { buildDist, launchBrowser, loadVite, repoDir, startPreview, webDir, checkPackage } from '../tests/e2e/server.mjs';
+import { PAGES, SLOW4G, loadTable, measureBuilds, waterfallTable } from './load.mjs';
 
 const quick = process.argv.includes('--quick');
 const benchDir = path.join(repoDir, 'bench');
@@ -25,7 +28,13 @@ const SIZES = quick ? [64, 4096] : [64, 4096, 1_000_000];
 const KINDS = ['product', 'rotate', 'slerp', 'nlerp', 'matrix'];
 const CROSSOVER_SIZES = [1, 2, 4, 8, 16, 32, 64, 128, 256, 1024];
 const CROSSOVER_PEERS = ['wasm-views', 'wasm-views-soa', 'js-plain', 'js-plain-soa', 'three-flat', 'three-objects', 'gl-matrix'];
-const BUDGET = { speedup: 5, overNative: 2, wasmGzip: 64_000, firstFrameMs: 200, frameP95Ms: 4 };
+const BUDGET = { speedup: 5, overNative: 2, wasmGzip: 64_000, firstFrameMs: 200, firstFrameSlow4gMs: 1500, wasmFirstGzip: 65_536, frameP95Ms: 4 };
+// Cold loads per scene and page: the median of 3 unthrottled loads, and 1 throttled load (each
+// takes about 3 s, and the network part of it varies little), to keep `make bench` near 6 min.
+const LOAD_REPS = quick ? { unthrottled: 1, slow4g: 1 } : { unthrottled: 3, slow4g: 1 };
+// What the loads were before issue 12 (the same bench/load.mjs on the build before it): the
+// bytes before the first frame must go down for every scene.
+const LOAD_BASELINE = JSON.parse(fs.readFileSync(path.join(repoDir, 'bench', 'load-baseline.json'), 'utf8'));
 
 const gzip = (buf) => zlib.gzipSync(buf, { level: 9 }).length;
 const fileSize = (file) => {
@@ -98,56 +107,32 @@ async function openReady(browser, url, initScript) {
   return { context, page, problems };
 }
 
-/** Records, in the page, the first animation frame after the app says it is ready. */
-function firstFrameProbe() {
-  window.__firstFrame = null;
-  const watch = new MutationObserver(() => {
-    if (document.documentElement?.dataset.ready !== 'true') return;
-    watch.disconnect();
-    const ready = performance.now();
-    requestAnimationFrame(() => {
-      window.__firstFrame = { ready_ms: ready, frame_ms: performance.now() };
-    });
-  });
-  // `document` exists when an init script runs; its <html> element may not yet.
-  watch.observe(document, { attributes: true, subtree: true, attributeFilter: ['data-ready'] });
-}
-
+/** Each scene's frame time (update + draw), from one load of index.html#<scene>. */
 async function sceneMeasurements(browser, url) {
   const { context, page } = await openReady(browser, url);
   const ids = await page.evaluate(() => window.__qp.scenes);
   await context.close();
   const scenes = {};
   for (const id of ids) {
-    const loads = [];
-    for (let k = 0; k < (quick ? 1 : 3); k++) {
-      const { context: c, page: p, problems } = await openReady(browser, `${url}#${id}`, firstFrameProbe);
-      await p.waitForFunction(() => window.__firstFrame !== null, null, { timeout: 10_000 });
-      loads.push(await p.evaluate(() => window.__firstFrame));
-      if (problems.length) throw new Error(`#${id}: ${problems.join('; ')}`);
-      if (k === 0) {
-        // One frame (update + draw) of the scene: warm up, then 60 batches of 50 frames.
-        const times = await p.evaluate(
-          ({ batches, perBatch }) => {
-            const instance = window.__qp.instance;
-            const out = [];
-            for (let b = 0; b < batches; b++) {
-              const t0 = performance.now();
-              for (let i = 0; i < perBatch; i++) instance.frame();
-              out.push((performance.now() - t0) / perBatch);
-            }
-            return out.slice(6);
-          },
-          { batches: quick ? 16 : 66, perBatch: 50 },
-        );
-        scenes[id] = { frame_median_ms: median(times), frame_p95_ms: percentile(times, 0.95), frame_batches: times.length };
-      }
-      await c.close();
-    }
-    scenes[id].first_frame_ms = median(loads.map((l) => l.frame_ms));
-    scenes[id].ready_ms = median(loads.map((l) => l.ready_ms));
-    scenes[id].loads = loads.length;
-    say(`scene ${id}: first frame ${scenes[id].first_frame_ms.toFixed(1)} ms, frame median ${scenes[id].frame_median_ms.toFixed(3)} ms, p95 ${scenes[id].frame_p95_ms.toFixed(3)} ms`);
+    const { context: c, page: p, problems } = await openReady(browser, `${url}#${id}`);
+    // One frame (update + draw) of the scene: warm up, then 60 batches of 50 frames.
+    const times = await p.evaluate(
+      ({ batches, perBatch }) => {
+        const instance = window.__qp.instance;
+        const out = [];
+        for (let b = 0; b < batches; b++) {
+          const t0 = performance.now();
+          for (let i = 0; i < perBatch; i++) instance.frame();
+          out.push((performance.now() - t0) / perBatch);
+        }
+        return out.slice(6);
+      },
+      { batches: quick ? 16 : 66, perBatch: 50 },
+    );
+    if (problems.length) throw new Error(`#${id}: ${problems.join('; ')}`);
+    await c.close();
+    scenes[id] = { frame_median_ms: median(times), frame_p95_ms: percentile(times, 0.95), frame_batches: times.length };
+    say(`scene ${id}: frame median ${scenes[id].frame_median_ms.toFixed(3)} ms, p95 ${scenes[id].frame_p95_ms.toFixed(3)} ms`);
   }
   return scenes;
 }
@@ -222,13 +207,35 @@ function markdown(results) {
   lines.push('| workload | N | variant | ns per item |', '|---|---|---|---|');
   for (const r of results.native.results) lines.push(`| ${r.kind} | ${r.n.toLocaleString('en')} | ${r.id} | ${fmt(r.ns_per_item.median, 3)} |`);
   lines.push('', '## Scenes (one frame = update + draw) and start-up', '');
-  lines.push('| scene | frame median ms | frame p95 ms | first frame ms after navigation |', '|---|---|---|---|');
-  for (const [id, s] of Object.entries(results.scenes)) lines.push(`| ${id} | ${fmt(s.frame_median_ms, 3)} | ${fmt(s.frame_p95_ms, 3)} | ${fmt(s.first_frame_ms, 1)} |`);
+  lines.push('| scene | frame median ms | frame p95 ms | first frame ms after navigation (index.html, cold, unthrottled) |', '|---|---|---|---|');
+  for (const [id, s] of Object.entries(results.scenes)) lines.push(`| ${id} | ${fmt(s.frame_median_ms, 3)} | ${fmt(s.frame_p95_ms, 3)} | ${fmt(results.loading.loads.unthrottled.index[id]?.first_frame_ms, 1)} |`);
   const st = results.startup;
   lines.push('', `- .wasm: ${st.wasm.bytes} bytes, ${st.wasm.gzip_bytes} gzipped; wasm-bindgen JS glue ${st.glue.bytes} bytes, ${st.glue.gzip_bytes} gzipped.`);
   lines.push(`- JS loaded before the first frame (built page): ${st.page_js.bytes} bytes, ${st.page_js.gzip_bytes} gzipped; the benchmark's peer libraries are lazy chunks (${st.page_js.lazy_chunks.length}), loaded only by the Benchmark scene.`);
   lines.push(`- Compile ${fmt(st.compile_ms)} ms, instantiate ${fmt(st.instantiate_ms)} ms (bench page, WebAssembly.compile of the fetched bytes, then initSync).`);
+  lines.push(...loadingMarkdown(results.loading));
   return `${lines.join('\n')}\n`;
+}
+
+/** The loading section of results.md (and of the README): the table, the waterfalls. */
+function loadingMarkdown(loading) {
+  const { loads, baseline } = loading;
+  const lines = ['', '## Loading: cold loads of dist/ served with gzip', ''];
+  lines.push(loading.method, '');
+  lines.push(...loadTable(loads).map((l, i) => (i === 0 ? `${l} before issue 12: bytes | first frame ms | slow 4G first frame ms |` : i === 1 ? `${l}---|---|---|` : l)).map((l, i) => {
+    if (i < 2) return l;
+    const [, page, scene] = l.split('|').map((x) => x.trim());
+    const b = baseline.loads[page === 'index.html' ? 'index' : 'embed']?.[scene];
+    return `${l} ${b?.bytes_before_first_frame ?? 'n/a'} | ${fmt(b?.first_frame_ms, 0)} | ${fmt(b?.first_frame_slow4g_ms, 0)} |`;
+  }));
+  lines.push('', `Baseline: ${baseline.note}`);
+  for (const kind of PAGES) {
+    const w = loads.slow4g[kind].slerp?.waterfall;
+    if (!w) continue;
+    lines.push('', `### Waterfall: ${kind === 'index' ? 'index.html#slerp' : 'embed.html?scene=slerp'}, slow 4G (one load; ms from navigation start; "started by" is the request that asked for it)`, '');
+    lines.push(...waterfallTable(w));
+  }
+  return lines;
 }
 
 /**
@@ -262,6 +269,8 @@ function updateReadme(results) {
     ...section('### rotate, N = 4,096'),
     '#### One product per call, and where batching wins',
     ...section('## One product per call, and where batching wins'),
+    '#### Loading: cold loads of dist/ served with gzip',
+    ...section('## Loading: cold loads of dist/ served with gzip'),
   ].join('\n');
   const out = `${text.slice(0, text.indexOf(begin) + begin.length)}\n${body.trim()}\n${text.slice(text.indexOf(end))}`;
   fs.writeFileSync(file, out);
@@ -315,8 +324,13 @@ async function main() {
     if (problems.length) throw new Error(`the benchmark page reported errors: ${problems.join('; ')}`);
     await context.close();
 
-    say('scenes: first frame and frame times');
+    say('scenes: frame times');
     const scenes = await sceneMeasurements(browser, pagePreview.url);
+    say('loading: cold loads of every scene, index.html and embed.html, unthrottled and slow 4G');
+    const loading = (await measureBuilds(browser, [{ label: 'dist', dir: pageDir }], { scenes: Object.keys(scenes), reps: LOAD_REPS, say }))['dist'];
+    loading.baseline = LOAD_BASELINE;
+    loading.reps = LOAD_REPS;
+    loading.method = `Each load in a fresh browser context (cold: empty HTTP cache, no service worker), the build served from a sub-folder with gzip -9 by bench/gzip-server.mjs. First frame: navigation start to the first animation frame at which the scene's canvas holds drawn pixels (an init script reads its centre pixel once per frame; resolution 16.7 ms); formula: the first typeset <math> in the scene. Bytes: Resource Timing transferSize (headers + gzipped body) of the document and every request that ended before the first frame. Slow 4G: Lighthouse's mobile profile through the DevTools protocol, ${SLOW4G.rttMs} ms round trip, ${SLOW4G.downloadKbps} kbps down, ${SLOW4G.uploadKbps} kbps up (Network.emulateNetworkConditions), ${SLOW4G.cpuSlowdown}x CPU slowdown (Emulation.setCPUThrottlingRate). Median of ${LOAD_REPS.unthrottled} unthrottled loads and ${LOAD_REPS.slow4g} throttled load(s) per scene and page.`;
     const native = nativeResults();
     for (const w of workloads) w.headline = headline(w, native);
 
@@ -332,14 +346,26 @@ async function main() {
     const p4096 = at('product', 4096);
     const r4096 = at('rotate', 4096);
     const worstFrame = Object.entries(scenes).reduce((worst, [id, s]) => (!worst || s.frame_p95_ms > worst[1].frame_p95_ms ? [id, s] : worst), null);
-    const worstFirst = Object.entries(scenes).reduce((worst, [id, s]) => (!worst || s.first_frame_ms > worst[1].first_frame_ms ? [id, s] : worst), null);
+    const L = loading.summary;
+    // Bytes before the first frame against the baseline, scene by scene: the largest ratio.
+    let bytesRatio = null;
+    for (const kind of PAGES) {
+      for (const [id, f] of Object.entries(loading.loads.unthrottled[kind])) {
+        const before = LOAD_BASELINE.loads[kind]?.[id]?.bytes_before_first_frame;
+        if (before && (!bytesRatio || f.bytes_before_first_frame / before > bytesRatio.value)) bytesRatio = { value: f.bytes_before_first_frame / before, scene: id, page: kind, before };
+      }
+    }
+    const where = (x) => `${x.page === 'index' ? 'index.html' : 'embed.html'} ${x.scene}`;
     const summary = {
       product_4096_speedup_vs_fastest_js: p4096.speedup_vs_fastest_js,
       rotate_4096_speedup_vs_fastest_js: r4096.speedup_vs_fastest_js,
       product_4096_wasm_over_native: p4096.wasm_over_native,
       rotate_4096_wasm_over_native: r4096.wasm_over_native,
       wasm_gzip_bytes: start.wasm.gzip_bytes,
-      first_frame_ms: worstFirst[1].first_frame_ms,
+      first_frame_ms: L.first_frame_ms.value,
+      first_frame_slow4g_ms: L.first_frame_slow4g_ms.value,
+      bytes_before_first_frame_gz: L.bytes_before_first_frame_gz.value,
+      wasm_first_gzip_bytes: L.wasm_first_gzip_bytes.value,
       frame_p95_ms_worst_scene: worstFrame[1].frame_p95_ms,
       fastest_js_peer: p4096.fastest_js.id,
     };
@@ -359,7 +385,10 @@ async function main() {
       budgetLine('product N=4096: WASM time / native glam time', summary.product_4096_wasm_over_native, BUDGET.overNative, 'lower'),
       budgetLine('rotate N=4096: WASM time / native glam time', summary.rotate_4096_wasm_over_native, BUDGET.overNative, 'lower'),
       budgetLine('playground .wasm gzipped, bytes', summary.wasm_gzip_bytes, BUDGET.wasmGzip, 'lower'),
-      budgetLine(`first frame after navigation, ms (worst scene: ${worstFirst[0]})`, summary.first_frame_ms, BUDGET.firstFrameMs, 'lower'),
+      budgetLine(`first frame after navigation, cold, unthrottled, ms (worst: ${where(L.first_frame_ms)})`, summary.first_frame_ms, BUDGET.firstFrameMs, 'lower'),
+      budgetLine(`first frame after navigation, cold, slow 4G and 4x CPU, ms (worst: ${where(L.first_frame_slow4g_ms)})`, summary.first_frame_slow4g_ms, BUDGET.firstFrameSlow4gMs, 'lower'),
+      budgetLine(`.wasm fetched before the first frame, gzipped bytes (worst: ${where(L.wasm_first_gzip_bytes)})`, summary.wasm_first_gzip_bytes, BUDGET.wasmFirstGzip, 'lower'),
+      ...(bytesRatio ? [budgetLine(`bytes before the first frame (gz) / before issue 12, worst scene (${where(bytesRatio)}: ${summary.bytes_before_first_frame_gz} worst now, ${bytesRatio.before} before)`, bytesRatio.value, 1, 'lower')] : []),
       ...Object.entries(scenes).map(([id, s]) => budgetLine(`frame p95 of ${id}, ms`, s.frame_p95_ms, BUDGET.frameP95Ms, 'lower')),
     ];
     const results = {
@@ -377,6 +406,7 @@ async function main() {
       native,
       scenes,
       startup: start,
+      loading,
     };
     const failedChecks = workloads.flatMap((w) => w.results.filter((r) => !r.check.ok && r.family === 'wasm').map((r) => `${w.kind} n=${w.n} ${r.label}`));
     fs.writeFileSync(path.join(benchDir, 'results.json'), `${JSON.stringify(results, null, 2)}\n`);

@@ -87,7 +87,8 @@ export function startOffline({ swUrl = new URL('sw.js', document.baseURI).href }
     render();
   });
   render();
-  if (!allowed) return;
+  // The dev server (`make serve`) has no sw.js and should not cache what it serves.
+  if (!allowed || import.meta.env.DEV) return;
 
   import('workbox-window')
     .then(({ Workbox }) => {
