@@ -56,7 +56,9 @@ test-e2e: build
 	node --test tests/e2e/
 
 # The benchmark (not part of `make test`): release build, native timings, then the browser run
-# (bench/run.mjs) writes bench/results.json and bench/results.md. About 3 to 5 minutes.
+# (bench/run.mjs) writes bench/results.json and bench/results.md, with the cold loads of the
+# built page (bench/load.mjs: every scene, index.html and embed.html, unthrottled and slow 4G).
+# About 6 minutes.
 bench: pkg
 	@echo "bench: cargo bench --bench native (release, native glam)"
 	@cargo bench --quiet --bench native -- --json bench/native.json

@@ -92,8 +92,9 @@ export default defineConfig({
   // The benchmark's JS peer libraries are imported lazily (import() in lib/bench-suite.js).
   // Listing them here makes the dev server pre-bundle them at start-up, instead of discovering
   // them at the first import() and reloading the page to re-optimize.
+  // KaTeX and workbox-window are imported lazily too (lib/formula.js, lib/offline.js).
   optimizeDeps: {
-    include: ['gl-matrix', 'quaternion', 'three/src/math/Quaternion.js', 'three/src/math/Vector3.js', 'three/src/math/Matrix4.js'],
+    include: ['katex', 'workbox-window', 'gl-matrix', 'quaternion', 'three/src/math/Quaternion.js', 'three/src/math/Vector3.js', 'three/src/math/Matrix4.js'],
   },
   // The pages' Content-Security-Policy meta tags hold in dev too: Vite's dev client is a 'self'
   // script, and its HMR WebSocket to the same host and port is 'self' under CSP level 3
