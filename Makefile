@@ -58,7 +58,7 @@ test-e2e: build
 # The benchmark (not part of `make test`): release build, native timings, then the browser run
 # (bench/run.mjs) writes bench/results.json and bench/results.md, with the cold loads of the
 # built page (bench/load.mjs: every scene, index.html and embed.html, unthrottled and slow 4G).
-# About 6 minutes.
+# About 6 to 8 minutes on a quiet machine.
 bench: pkg
 	@echo "bench: cargo bench --bench native (release, native glam)"
 	@cargo bench --quiet --bench native -- --json bench/native.json
