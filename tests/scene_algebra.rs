@@ -1,4 +1,4 @@
-//! Scene 2, quaternion algebra: the scene's state, presets and readouts in the lecture's terms
+//! Quaternion algebra (`algebra`): the scene's state, presets and readouts in the lecture's terms
 //! (checked against values derived by hand, or against glam as an independent oracle), its bar
 //! chart natively, and in Chromium the real pixels of the scene class.
 
@@ -22,8 +22,8 @@ fn glam(w: f64, x: f64, y: f64, z: f64) -> DQuat {
     DQuat::from_xyzw(x, y, z, w)
 }
 
-fn with(p: DQuat, q: DQuat) -> Algebra {
-    let mut scene = Algebra::default();
+fn with(p: DQuat, q: DQuat) -> AlgebraScene {
+    let mut scene = AlgebraScene::default();
     scene.set_both(p, q).expect("finite p and q");
     scene
 }
@@ -45,7 +45,7 @@ fn worked_example_pq_is_minus_60_12_30_24_and_qp_is_minus_60_20_14_32() {
     // and the other way round, q first:
     //   w = 5 - 12 - 21 - 32 = -60, x = 5*2 + 6*1 + 7*4 - 8*3 = 20,
     //   y = 5*3 - 6*4 + 7*1 + 8*2 = 14, z = 5*4 + 6*3 - 7*2 + 8*1 = 32.
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.apply(Preset::WorkedExample).expect("a finite preset");
     assert_quat("p", scene.p(), quaternion(1.0, 2.0, 3.0, 4.0), 0.0);
     assert_quat("q", scene.q(), quaternion(5.0, 6.0, 7.0, 8.0), 0.0);
@@ -64,7 +64,7 @@ fn pq_minus_qp_is_zero_real_part_and_twice_v_cross_v_prime() {
     // Worked example by hand: v x v' = (2, 3, 4) x (6, 7, 8)
     //   = (3*8 - 4*7, 4*6 - 2*8, 2*7 - 3*6) = (-4, 8, -4), so pq - qp = (0, -8, 16, -8),
     // which is also (-60, 12, 30, 24) - (-60, 20, 14, 32).
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.apply(Preset::WorkedExample).expect("a finite preset");
     assert_vec3("v x v'", scene.cross(), DVec3::new(-4.0, 8.0, -4.0), 1e-12);
     assert_quat(
@@ -103,7 +103,7 @@ fn the_starting_pair_differs_in_x_y_and_z() {
     //   pq = (2 - 0 - 2 - 0, 0 + 2 + 2 - 0, 1 - 1 + 4 + 0, 1 + 1 - 0 + 0) = (0, 4, 4, 2)
     //   v x v' = (1, 2, 0) x (0, 1, 1) = (2*1 - 0*1, 0*0 - 1*1, 1*1 - 2*0) = (2, -1, 1)
     //   qp = pq - 2 v x v' = (0, 4 - 4, 4 + 2, 2 - 2) = (0, 0, 6, 0)
-    let scene = Algebra::default();
+    let scene = AlgebraScene::default();
     assert_quat("start p", scene.p(), START_P, 0.0);
     assert_quat("start q", scene.q(), START_Q, 0.0);
     assert_quat("pq", scene.pq(), quaternion(0.0, 4.0, 4.0, 2.0), 1e-12);
@@ -116,7 +116,7 @@ fn p_plus_q_adds_component_by_component() {
     // (1, 1, 2, 0) + (2, 0, 1, 1) = (3, 1, 3, 1)
     assert_quat(
         "p + q",
-        Algebra::default().sum(),
+        AlgebraScene::default().sum(),
         quaternion(3.0, 1.0, 3.0, 1.0),
         0.0,
     );
@@ -124,7 +124,7 @@ fn p_plus_q_adds_component_by_component() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn ij_is_k_and_ji_is_minus_k_from_the_presets() {
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.apply(Preset::IjIsK).expect("a finite preset");
     assert_quat("p = i", scene.p(), quaternion(0.0, 1.0, 0.0, 0.0), 0.0);
     assert_quat("q = j", scene.q(), quaternion(0.0, 0.0, 1.0, 0.0), 0.0);
@@ -158,7 +158,7 @@ fn basis_table_follows_i2_j2_k2_ijk_minus_one() {
                 BASIS_NAMES[a],
                 BASIS_NAMES[b]
             );
-            let mut scene = Algebra::default();
+            let mut scene = AlgebraScene::default();
             scene.set_basis(a, b).expect("a basis pair");
             assert_eq!(basis_name(scene.pq()).as_deref(), Some(*want));
         }
@@ -173,7 +173,7 @@ fn basis_table_follows_i2_j2_k2_ijk_minus_one() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn a_quaternion_commutes_with_itself_so_the_commute_preset_marks_nothing() {
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.apply(Preset::WorkedExample).expect("a finite preset");
     scene.apply(Preset::Commute).expect("a finite preset");
     assert_quat("q = p", scene.q(), quaternion(1.0, 2.0, 3.0, 4.0), 0.0);
@@ -187,7 +187,7 @@ fn a_quaternion_commutes_with_itself_so_the_commute_preset_marks_nothing() {
 fn a_real_number_commutes_with_every_quaternion() {
     // s = (s, 0, 0, 0): s q = (s q0, s q1, s q2, s q3) = q s. With p = (1, 1, 2, 0), s = 1,
     // so s q = q = (2, 0, 1, 1).
-    let scene = Algebra::default();
+    let scene = AlgebraScene::default();
     assert_quat("1 q = q", scene.scalar_product(), START_Q, 0.0);
     let mut rng = Rng::new(7);
     for _ in 0..SWEEP {
@@ -210,7 +210,7 @@ fn product_of_pure_quaternions_is_minus_dot_and_cross() {
     // so u u' = (-2, 2, -1, 1).
     assert_quat(
         "u u' for the starting pair",
-        Algebra::default().pure_product(),
+        AlgebraScene::default().pure_product(),
         quaternion(-2.0, 2.0, -1.0, 1.0),
         1e-15,
     );
@@ -234,7 +234,7 @@ fn product_of_pure_quaternions_is_minus_dot_and_cross() {
 fn left_matrix_of_the_worked_example_is_laid_out_as_in_the_lecture() {
     // P of p = (1, 2, 3, 4): rows [p0 -p1 -p2 -p3], [p1 p0 -p3 p2], [p2 p3 p0 -p1],
     // [p3 -p2 p1 p0].
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.apply(Preset::WorkedExample).expect("a finite preset");
     let expected = [
         1.0, -2.0, -3.0, -4.0, //
@@ -306,7 +306,7 @@ fn inverse_is_conjugate_over_norm_squared_and_q_times_it_is_one() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn zero_q_has_no_inverse_but_everything_else_still_shows() {
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.apply(Preset::ZeroQ).expect("a finite preset");
     assert_eq!(
         scene.inverse(),
@@ -335,7 +335,7 @@ fn zero_q_has_no_inverse_but_everything_else_still_shows() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn q_to_minus_q_flips_the_sign_of_every_product() {
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.apply(Preset::WorkedExample).expect("a finite preset");
     scene.apply(Preset::NegateQ).expect("a finite preset");
     assert_quat("-q", scene.q(), quaternion(-5.0, -6.0, -7.0, -8.0), 0.0);
@@ -360,7 +360,7 @@ fn q_to_minus_q_flips_the_sign_of_every_product() {
 fn ninety_degrees_about_x_twice_is_i_the_half_turn_about_x() {
     // q = (cos 45deg, sin 45deg, 0, 0); q q = (cos^2 - sin^2, 2 sin cos, 0, 0) = (cos 90deg,
     // sin 90deg, 0, 0) = (0, 1, 0, 0) = i: 180 degrees about x.
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene
         .apply(Preset::QuarterTurnsAboutX)
         .expect("a finite preset");
@@ -372,10 +372,10 @@ fn ninety_degrees_about_x_twice_is_i_the_half_turn_about_x() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn reset_returns_to_the_starting_pair() {
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.apply(Preset::WorkedExample).expect("a finite preset");
     scene.apply(Preset::Reset).expect("a finite preset");
-    assert_eq!(scene, Algebra::default());
+    assert_eq!(scene, AlgebraScene::default());
 }
 
 #[wasm_bindgen_test(unsupported = test)]
@@ -394,7 +394,7 @@ fn preset_names_round_trip() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn bad_input_keeps_the_last_good_state() {
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene
         .set_component(Factor::Q, 1, 2.5)
         .expect("a finite component");
@@ -449,7 +449,7 @@ fn bad_input_keeps_the_last_good_state() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn chart_has_four_labelled_groups_of_four_coloured_bars() {
-    let drawn = Algebra::default().frame(640.0, 480.0, 1.0);
+    let drawn = AlgebraScene::default().frame(640.0, 480.0, 1.0);
     let shown = labels(&drawn);
     for group in ["p", "q", "pq", "qp"] {
         assert_eq!(
@@ -484,7 +484,7 @@ fn chart_has_four_labelled_groups_of_four_coloured_bars() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn chart_marks_exactly_the_components_where_pq_and_qp_differ() {
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.apply(Preset::IjIsK).expect("a finite preset"); // only k differs: ij = k, ji = -k
     let drawn = scene.frame(640.0, 480.0, 1.0);
     let starred: Vec<String> = texts(&drawn)
@@ -504,7 +504,7 @@ fn chart_marks_exactly_the_components_where_pq_and_qp_differ() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn chart_stays_inside_the_viewport_at_every_size_and_emphasis() {
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     for preset in [Preset::WorkedExample, Preset::ZeroQ, Preset::IjIsK] {
         scene.apply(preset).expect("a finite preset");
         for (w, h, e) in [
@@ -531,7 +531,7 @@ fn chart_stays_inside_the_viewport_at_every_size_and_emphasis() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn chart_bar_heights_are_proportional_to_the_components() {
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.apply(Preset::WorkedExample).expect("a finite preset");
     let drawn = scene.frame(640.0, 480.0, 1.0);
     // pq = (-60, 12, 30, 24): bar 8 is pq.w, bar 10 is pq.y. Heights are value times one
@@ -557,7 +557,7 @@ fn chart_bar_heights_are_proportional_to_the_components() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn chart_in_xyzw_order_lists_w_last() {
-    let mut scene = Algebra::default();
+    let mut scene = AlgebraScene::default();
     scene.set_order(ComponentOrder::Xyzw);
     let drawn = scene.frame(640.0, 480.0, 1.0);
     let names: Vec<String> = labels(&drawn)
@@ -595,14 +595,235 @@ fn chart_scale_covers_the_values_with_nice_steps() {
     assert_eq!(short_number(-0.0), "0");
 }
 
+// ---------------------------------------------------------------- the scene contract
+
+mod contract {
+    use super::*;
+    use crate::common::contract::{contract_holds, declared_fields, refuses};
+    use quaternion_playground::scenes::Scene;
+
+    /// Both factors changed, with a -0 and values no preset gives, as a link would type them.
+    fn given() -> AlgebraState {
+        AlgebraState {
+            p: [-0.0, 1e-300, 2.5, -7.125],
+            q: [0.1, 0.2, 0.3, 1e150],
+        }
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_state_comes_back_exactly_as_given() {
+        contract_holds::<AlgebraScene>(given());
+        let mut s = AlgebraScene::default();
+        assert!(s.set_state(given().into()).is_empty());
+        assert!(
+            s.state().p[0].is_sign_negative(),
+            "-0 comes back as -0, bit for bit"
+        );
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_defaults_are_the_starting_pair() {
+        let d = AlgebraScene::defaults();
+        assert_eq!(d.p, [1.0, 1.0, 2.0, 0.0]);
+        assert_eq!(d.q, [2.0, 0.0, 1.0, 1.0]);
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn a_non_finite_component_or_an_overflowing_product_is_refused_by_name() {
+        let mut s = AlgebraScene::default();
+        let nan = AlgebraPatch {
+            p: Some([f64::NAN, 0.0, 0.0, 0.0]),
+            ..Default::default()
+        };
+        refuses(&mut s, nan, "p", "p.w must be a finite number");
+        let infinite = AlgebraPatch {
+            q: Some([0.0, 0.0, 0.0, f64::NEG_INFINITY]),
+            ..Default::default()
+        };
+        refuses(&mut s, infinite, "q", "q.z must be a finite number");
+        // Finite, but with p = 1e200 the products overflow: 1e200 * 1e200 is Infinity.
+        assert!(s
+            .set_state(AlgebraPatch {
+                p: Some([1e200, 0.0, 0.0, 0.0]),
+                ..Default::default()
+            })
+            .is_empty());
+        let overflow = AlgebraPatch {
+            q: Some([1e200, 0.0, 0.0, 0.0]),
+            ..Default::default()
+        };
+        refuses(&mut s, overflow, "q", "too large");
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn a_good_pair_is_taken_together_and_a_bad_one_field_by_field() {
+        // From p = 1e200, the pair (1, 1e200) is good although q = 1e200 alone would overflow.
+        let mut s = AlgebraScene::default();
+        assert!(s
+            .set_state(AlgebraPatch {
+                p: Some([1e200, 0.0, 0.0, 0.0]),
+                ..Default::default()
+            })
+            .is_empty());
+        let pair = AlgebraPatch {
+            p: Some([1.0, 0.0, 0.0, 0.0]),
+            q: Some([1e200, 0.0, 0.0, 0.0]),
+        };
+        assert!(s.set_state(pair).is_empty());
+        assert_eq!(s.state().q, [1e200, 0.0, 0.0, 0.0]);
+        // A NaN in q: p is still taken, q keeps its value before.
+        let refused = s.set_state(AlgebraPatch {
+            p: Some([3.0, 0.0, 0.0, 0.0]),
+            q: Some([f64::NAN, 0.0, 0.0, 0.0]),
+        });
+        assert_eq!(refused.len(), 1);
+        assert_eq!(refused[0].name, "q");
+        assert_eq!(s.state().p, [3.0, 0.0, 0.0, 0.0]);
+        assert_eq!(s.state().q, [1e200, 0.0, 0.0, 0.0]);
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_readouts_of_the_worked_example_by_hand() {
+        // p = (1, 2, 3, 4), q = (5, 6, 7, 8) (the lecture's worked example):
+        //   p + q = (6, 8, 10, 12);
+        //   pq = (-60, 12, 30, 24) and qp = (-60, 20, 14, 32) by (5.10) (see the first test);
+        //   v x v' = (2, 3, 4) x (6, 7, 8) = (3*8 - 4*7, 4*6 - 2*8, 2*7 - 3*6) = (-4, 8, -4),
+        //   pq - qp = (0, 2 v x v') = (0, -8, 16, -8): w agrees, x, y, z differ;
+        //   q* = (5, -6, -7, -8); |q|^2 = 25 + 36 + 49 + 64 = 174; q^-1 = q* / 174;
+        //   u u' = (-v . v', v x v') with v . v' = 12 + 21 + 32 = 65: (-65, -4, 8, -4);
+        //   s q with s = 1: q = (5, 6, 7, 8);
+        //   P's first row is [p0 -p1 -p2 -p3] = [1 -2 -3 -4].
+        let mut s = AlgebraScene::default();
+        assert!(s
+            .set_state(AlgebraPatch {
+                p: Some([1.0, 2.0, 3.0, 4.0]),
+                q: Some([5.0, 6.0, 7.0, 8.0]),
+            })
+            .is_empty());
+        let r = s.readouts();
+        assert_eq!(r.p, [1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(r.sum, [6.0, 8.0, 10.0, 12.0]);
+        assert_all_close("pq", &r.pq, &[-60.0, 12.0, 30.0, 24.0], 1e-12);
+        assert_all_close("qp", &r.qp, &[-60.0, 20.0, 14.0, 32.0], 1e-12);
+        assert_all_close("v x v'", &r.cross, &[-4.0, 8.0, -4.0], 1e-12);
+        assert_all_close("pq - qp", &r.commutator, &[0.0, -8.0, 16.0, -8.0], 1e-12);
+        assert_eq!(
+            r.differs,
+            Differs {
+                w: false,
+                x: true,
+                y: true,
+                z: true
+            }
+        );
+        assert!(!r.commute);
+        assert_eq!(&r.left_matrix[..4], &[1.0, -2.0, -3.0, -4.0]);
+        assert_eq!(r.conjugate, [5.0, -6.0, -7.0, -8.0]);
+        assert_close("|q|^2", r.norm_squared, 174.0, 1e-12);
+        assert_close("|q|", r.norm, 174f64.sqrt(), 1e-12);
+        let inverse = r.inverse.expect("q is not 0");
+        let expected = [5.0 / 174.0, -6.0 / 174.0, -7.0 / 174.0, -8.0 / 174.0];
+        assert_all_close("q^-1", &inverse, &expected, 1e-15);
+        let check = r.inverse_check.expect("q is not 0");
+        assert_all_close("q q^-1", &check, &[1.0, 0.0, 0.0, 0.0], 1e-12);
+        assert_eq!(r.inverse_message, None);
+        assert_all_close("u u'", &r.pure_product, &[-65.0, -4.0, 8.0, -4.0], 1e-12);
+        assert_eq!(r.scalar_product, [5.0, 6.0, 7.0, 8.0]);
+        assert_eq!(r.scalar_product_reversed, r.scalar_product);
+        assert_eq!(r.basis_pair, None, "(1, 2, 3, 4) is not a basis quaternion");
+        assert!(r.basis_table.iter().all(|c| !c.current));
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_basis_readouts_name_ij_k_and_mark_the_current_cell() {
+        // p = i, q = j: ij = k, ji = -k; the table is row by row, so (i, j) is cell 4 * 1 + 2.
+        let mut s = AlgebraScene::default();
+        assert!(s
+            .set_state(AlgebraPatch {
+                p: Some([0.0, 1.0, 0.0, 0.0]),
+                q: Some([0.0, 0.0, 1.0, 0.0]),
+            })
+            .is_empty());
+        let r = s.readouts();
+        let pair = r.basis_pair.expect("both are basis quaternions");
+        assert_eq!(
+            (
+                pair.p.as_str(),
+                pair.q.as_str(),
+                pair.pq.as_str(),
+                pair.qp.as_str()
+            ),
+            ("i", "j", "k", "-k")
+        );
+        assert_eq!(r.basis_table.len(), 16);
+        let current: Vec<usize> = (0..16).filter(|n| r.basis_table[*n].current).collect();
+        assert_eq!(current, [6]);
+        let cell = &r.basis_table[6];
+        assert_eq!((cell.row.as_str(), cell.column.as_str()), ("i", "j"));
+        assert_eq!(
+            (cell.p, cell.q),
+            ([0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0])
+        );
+        assert_eq!(r.basis_table[9].product, "-k", "row j, column i");
+        // -i is not in the table.
+        s.set_state(AlgebraPatch {
+            p: Some([0.0, -1.0, 0.0, 0.0]),
+            ..Default::default()
+        });
+        assert_eq!(s.readouts().basis_pair, None);
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn zero_q_has_no_inverse_in_the_readouts_and_says_why() {
+        let mut s = AlgebraScene::default();
+        let zero = s.preset_state(Preset::ZeroQ).expect("a preset");
+        assert_eq!(zero.p, [1.0, 1.0, 2.0, 0.0], "p stays");
+        assert!(s.set_state(zero.into()).is_empty());
+        let r = s.readouts();
+        assert_eq!((r.inverse, r.inverse_check), (None, None));
+        let message = r.inverse_message.expect("a reason");
+        assert!(
+            message.contains("cannot invert the zero quaternion"),
+            "{message}"
+        );
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_records_declare_their_link_names_and_typescript_types() {
+        assert_eq!(
+            declared_fields::<AlgebraState>(),
+            [
+                "p: [number, number, number, number]",
+                "q: [number, number, number, number]"
+            ]
+        );
+        let readouts = declared_fields::<AlgebraReadouts>();
+        for field in [
+            "differs: Differs",
+            "leftMatrix: number[] /* 16 */",
+            "inverse: [number, number, number, number] | null",
+            "inverseMessage: string | null",
+            "basisTable: BasisCell[]",
+            "basisPair: BasisPair | null",
+        ] {
+            assert!(
+                readouts.contains(&field.to_string()),
+                "{field}: {readouts:?}"
+            );
+        }
+    }
+}
+
 // ---------------------------------------------------------------- in Chromium
 
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
     use crate::common::browser::canvas;
+    use js_sys::{Array, Object, Reflect};
     use quaternion_playground::bindings::AlgebraScene;
     use quaternion_playground::renderer::BACKGROUND;
+    use wasm_bindgen::{JsCast, JsValue};
     use web_sys::CanvasRenderingContext2d;
 
     /// How many pixels are within 30 (per channel) of `color`.
@@ -617,6 +838,38 @@ mod in_the_browser {
         a.iter().map(|v| v.as_f64().unwrap_or(f64::NAN)).collect()
     }
 
+    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
+        let o = Object::new();
+        for (k, v) in pairs {
+            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
+        }
+        o.into()
+    }
+
+    fn get(o: &JsValue, k: &str) -> JsValue {
+        Reflect::get(o, &JsValue::from_str(k)).expect("get")
+    }
+
+    fn list(values: &[f64]) -> JsValue {
+        values
+            .iter()
+            .map(|v| JsValue::from_f64(*v))
+            .collect::<Array>()
+            .into()
+    }
+
+    fn refused(scene: &mut AlgebraScene, patch: JsValue) -> Vec<String> {
+        let refused: Array = scene
+            .set_state(patch.unchecked_ref())
+            .map_err(|_| "setState")
+            .expect("an object")
+            .unchecked_into();
+        refused
+            .iter()
+            .map(|r| get(&r, "name").as_string().unwrap_or_default())
+            .collect()
+    }
+
     #[wasm_bindgen_test]
     fn scene_class_draws_red_green_blue_bars_and_diff_marks() {
         let (w, h) = (480.0, 360.0);
@@ -624,10 +877,12 @@ mod in_the_browser {
         let mut scene = AlgebraScene::new(ctx.clone(), w, h, 1.0)
             .map_err(|_| "new")
             .expect("a scene");
-        scene
-            .preset("worked-example")
+        let worked: JsValue = scene
+            .preset_state("worked-example")
             .map_err(|_| "preset")
-            .expect("a known preset");
+            .expect("a known preset")
+            .into();
+        assert!(refused(&mut scene, worked).is_empty());
         scene.draw().map_err(|_| "draw").expect("drawing works");
         let corner = ctx
             .get_image_data(1.0, 1.0, 1.0, 1.0)
@@ -645,11 +900,20 @@ mod in_the_browser {
         }
         let marks = count(&ctx, w, h, DIFF_COLOR);
         assert!(marks > 50, "diff marks: only {marks} pixels");
+        let readouts: JsValue = scene.readouts().into();
         assert_all_close(
             "pq through the binding",
-            &numbers(scene.pq()),
+            &numbers(get(&readouts, "pq").unchecked_into()),
             &[-60.0, 12.0, 30.0, 24.0],
             1e-12,
+        );
+        assert_eq!(get(&get(&readouts, "differs"), "x").as_bool(), Some(true));
+        let table: Array = get(&readouts, "basisTable").unchecked_into();
+        assert_eq!(table.length(), 16);
+        assert_eq!(
+            get(&table.get(6), "product").as_string().as_deref(),
+            Some("k"),
+            "i j = k"
         );
     }
 
@@ -659,34 +923,48 @@ mod in_the_browser {
         let mut scene = AlgebraScene::new(ctx, 200.0, 150.0, 1.0)
             .map_err(|_| "new")
             .expect("a scene");
-        assert!(scene.preset("nope").is_err());
-        assert!(scene.set_component("r", 0.0, 1.0).is_err());
-        assert!(scene.set_component("p", 4.0, 1.0).is_err());
-        assert!(scene.set_component("p", 0.5, 1.0).is_err());
-        assert!(scene.set_component("q", 0.0, f64::NAN).is_err());
-        assert!(scene.set_basis(1.0, 7.0).is_err());
+        assert!(scene.preset_state("nope").is_err());
         assert!(scene.set_component_order("zyx").is_err());
+        let nan = object(&[("q", list(&[f64::NAN, 0.0, 0.0, 0.0]))]);
+        assert_eq!(refused(&mut scene, nan), ["q"]);
+        let short = object(&[("p", list(&[1.0, 2.0, 3.0]))]);
+        assert_eq!(
+            refused(&mut scene, short),
+            ["p"],
+            "three numbers are not a quaternion"
+        );
+        let text = object(&[("p", JsValue::from_str("i"))]);
+        assert_eq!(refused(&mut scene, text), ["p"]);
+        assert!(scene
+            .set_state(JsValue::from_f64(1.0).unchecked_ref())
+            .is_err());
+        let state: JsValue = scene.state().into();
         assert_all_close(
             "p unchanged",
-            &numbers(scene.p()),
+            &numbers(get(&state, "p").unchecked_into()),
             &components(START_P),
             0.0,
         );
         assert_all_close(
             "q unchanged",
-            &numbers(scene.q()),
+            &numbers(get(&state, "q").unchecked_into()),
             &components(START_Q),
             0.0,
         );
-        scene.preset("zero-q").map_err(|_| "preset").expect("known");
-        assert!(scene.inverse().is_err(), "0 has no inverse");
-        assert_all_close("p + 0", &numbers(scene.sum()), &components(START_P), 0.0);
-        scene.draw().map_err(|_| "draw").expect("still draws");
-        assert_eq!(
-            AlgebraScene::basis_product(1.0, 2.0)
-                .map_err(|_| "basis")
-                .expect("i j"),
-            "k"
+        let zero: JsValue = scene
+            .preset_state("zero-q")
+            .map_err(|_| "preset")
+            .expect("known")
+            .into();
+        assert!(refused(&mut scene, zero).is_empty());
+        let readouts: JsValue = scene.readouts().into();
+        assert!(get(&readouts, "inverse").is_null(), "0 has no inverse");
+        assert_all_close(
+            "p + 0",
+            &numbers(get(&readouts, "sum").unchecked_into()),
+            &components(START_P),
+            0.0,
         );
+        scene.draw().map_err(|_| "draw").expect("still draws");
     }
 }

@@ -1,11 +1,12 @@
-//! Scene 2, quaternion algebra: two quaternions `p` and `q`, and everything the lecture does with
+//! Quaternion algebra (`algebra`): two quaternions `p` and `q`, and everything the lecture does with
 //! them. The sum `p + q`, the Hamilton products `pq` and `qp` (and where they differ), the matrix
 //! `P` with `pq = P q`, the conjugate, norm and inverse of `q`, the basis table `ij = k`,
 //! `ji = -k`, and real numbers and vectors as quaternions. The picture is a bar chart of the
 //! four components of `p`, `q`, `pq` and `qp`.
 //!
-//! Every number comes from [`crate::quaternion`]; this module only holds the state, checks the
-//! input (bad input keeps the last good state) and lays out the chart.
+//! Every number comes from [`crate::quaternion`]; this module only holds the state (`p` and `q`
+//! as given), checks the input (bad input keeps the last good state), names every readout the
+//! page shows ([`AlgebraReadouts`]) and lays out the chart.
 
 use glam::{DQuat, DVec3};
 
@@ -82,6 +83,12 @@ pub fn basis_name(q: DQuat) -> Option<String> {
 /// `"k"`, `("j", "i")` gives `"-k"`, `("i", "i")` gives `"-1"`. `None` for an index above 3.
 pub fn basis_product(a: usize, b: usize) -> Option<String> {
     basis_name(hamilton_product(basis(a)?, basis(b)?))
+}
+
+/// The index 0, 1, 2, 3 of `q` when it is exactly the basis quaternion `1, i, j` or `k` (one
+/// component 1, the others 0; `-i` is not in the table), else `None`.
+pub fn basis_of(q: DQuat) -> Option<usize> {
+    (0..4).find(|i| basis(*i) == Some(q))
 }
 
 /// How the components are listed in the chart: the lecture's (w, x, y, z), or glam's and many
@@ -172,17 +179,19 @@ pub const START_P: DQuat = quaternion(1.0, 1.0, 2.0, 0.0);
 /// The starting right factor `q = (2, 0, 1, 1)`.
 pub const START_Q: DQuat = quaternion(2.0, 0.0, 1.0, 1.0);
 
-/// The scene's state: the two quaternions and the component order of the chart.
+/// The scene: the two quaternions as given, and the component order of the chart (a setting of
+/// the reader, not part of the state).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Algebra {
+pub struct AlgebraScene {
     p: DQuat,
     q: DQuat,
     order: ComponentOrder,
 }
 
-impl Default for Algebra {
-    fn default() -> Algebra {
-        Algebra {
+impl Default for AlgebraScene {
+    /// `p = (1, 1, 2, 0)`, `q = (2, 0, 1, 1)`; the chart in the lecture's order (w, x, y, z).
+    fn default() -> AlgebraScene {
+        AlgebraScene {
             p: START_P,
             q: START_Q,
             order: ComponentOrder::Wxyz,
@@ -202,7 +211,7 @@ fn all_finite(values: &[f64]) -> MathResult<()> {
     }
 }
 
-impl Algebra {
+impl AlgebraScene {
     /// The left factor `p`.
     pub fn p(&self) -> DQuat {
         self.p
@@ -236,7 +245,7 @@ impl Algebra {
     pub fn set_both(&mut self, p: DQuat, q: DQuat) -> MathResult<()> {
         quat::check_finite("p", p)?;
         quat::check_finite("q", q)?;
-        let next = Algebra { p, q, ..*self };
+        let next = AlgebraScene { p, q, ..*self };
         let mut values = Vec::with_capacity(16);
         for r in [next.sum(), next.pq(), next.qp()] {
             values.extend(components(r));
@@ -246,7 +255,7 @@ impl Algebra {
         Ok(())
     }
 
-    /// Sets the factor `which` to `value`. Errors as [`Algebra::set_both`]; the state stays.
+    /// Sets the factor `which` to `value`. Errors as [`AlgebraScene::set_both`]; the state stays.
     pub fn set(&mut self, which: Factor, value: DQuat) -> MathResult<()> {
         match which {
             Factor::P => self.set_both(value, self.q),
@@ -281,8 +290,15 @@ impl Algebra {
     /// when `p` is so large that `pp` overflows; every other preset keeps or shrinks the
     /// magnitudes of finite input.
     pub fn apply(&mut self, preset: Preset) -> MathResult<()> {
+        let (p, q) = self.preset_pair(preset)?;
+        self.set_both(p, q)
+    }
+
+    /// The `p` and `q` a preset gives from the current state, not yet checked (see
+    /// [`AlgebraScene::apply`]); the page sets them as a state, so a refusal is named.
+    pub fn preset_pair(&self, preset: Preset) -> MathResult<(DQuat, DQuat)> {
         let quarter_x = rotation_axis(DVec3::X, std::f64::consts::FRAC_PI_2)?;
-        let (p, q) = match preset {
+        Ok(match preset {
             Preset::IjIsK => (quat::I, quat::J),
             Preset::JiIsMinusK => (quat::J, quat::I),
             Preset::Commute => (self.p, self.p),
@@ -294,8 +310,7 @@ impl Algebra {
             Preset::ZeroQ => (self.p, quaternion(0.0, 0.0, 0.0, 0.0)),
             Preset::QuarterTurnsAboutX => (quarter_x, quarter_x),
             Preset::Reset => (START_P, START_Q),
-        };
-        self.set_both(p, q)
+        })
     }
 
     /// `p + q = [s + s', v + v']`.
@@ -382,7 +397,7 @@ impl Algebra {
         hamilton_product(from_scalar(self.p.w), self.q)
     }
 
-    /// `q s`, the same product the other way round (equal to [`Algebra::scalar_product`]).
+    /// `q s`, the same product the other way round (equal to [`AlgebraScene::scalar_product`]).
     pub fn scalar_product_reversed(&self) -> DQuat {
         hamilton_product(self.q, from_scalar(self.p.w))
     }
@@ -501,8 +516,8 @@ fn text(
     Drawn::text(depth, at, s, size, color, align)
 }
 
-/// The chart (see [`Algebra::frame`]). Layers: 3 backgrounds, 2 grid, 1 bars, 0 text.
-fn chart(scene: &Algebra, width: f64, height: f64, emphasis: f64) -> Vec<Drawn> {
+/// The chart (see [`AlgebraScene::frame`]). Layers: 3 backgrounds, 2 grid, 1 bars, 0 text.
+fn chart(scene: &AlgebraScene, width: f64, height: f64, emphasis: f64) -> Vec<Drawn> {
     let e = emphasis;
     let groups: [(&str, DQuat, bool); 4] = [
         ("p", scene.p(), false),
@@ -683,4 +698,214 @@ fn chart(scene: &Algebra, width: f64, height: f64, emphasis: f64) -> Vec<Drawn> 
 
     sort_far_to_near(&mut drawn);
     drawn
+}
+
+crate::record! {
+    /// The quaternion-algebra scene's state as given: the link's parameters (README, "Links").
+    pub struct AlgebraState, patch AlgebraPatch {
+        /// The left factor `p = (s, v)` as `[w, x, y, z]` (any finite numbers, 0 included).
+        p: [f64; 4] => "p",
+        /// The right factor `q = (s', v')` as `[w, x, y, z]`.
+        q: [f64; 4] => "q",
+    }
+}
+
+crate::record! {
+    /// For each component, whether `pq` and `qp` differ there (beyond rounding).
+    pub struct Differs {
+        w: bool => "w",
+        x: bool => "x",
+        y: bool => "y",
+        z: bool => "z",
+    }
+}
+
+crate::record! {
+    /// One cell of the multiplication table of `1, i, j, k`: row `p`, column `q`.
+    pub struct BasisCell {
+        /// The names of the row's and the column's basis quaternions: `"1"`, `"i"`, `"j"`, `"k"`.
+        row: String => "row",
+        column: String => "column",
+        /// The two basis quaternions, `[w, x, y, z]`: the state a click on the cell sets.
+        p: [f64; 4] => "p",
+        q: [f64; 4] => "q",
+        /// Their product by name, from the Hamilton product: `"k"`, `"-k"`, `"-1"`, ...
+        product: String => "product",
+        /// Whether the current `p` and `q` are this cell's.
+        current: bool => "current",
+    }
+}
+
+crate::record! {
+    /// The current `p` and `q` when both are basis quaternions: their names and products.
+    pub struct BasisPair {
+        p: String => "p",
+        q: String => "q",
+        /// `pq` and `qp` by name (`"k"` and `"-k"` for `p = i`, `q = j`).
+        pq: String => "pq",
+        qp: String => "qp",
+    }
+}
+
+crate::record! {
+    /// Every number the quaternion-algebra scene shows; quaternions as `[w, x, y, z]`.
+    pub struct AlgebraReadouts {
+        /// The factors `p` and `q`.
+        p: [f64; 4] => "p",
+        q: [f64; 4] => "q",
+        /// `p + q`.
+        sum: [f64; 4] => "sum",
+        /// The Hamilton products `pq` and `qp`.
+        pq: [f64; 4] => "pq",
+        qp: [f64; 4] => "qp",
+        /// `pq - qp = (0, 2 v x v')`.
+        commutator: [f64; 4] => "commutator",
+        /// `v x v'`, the cross product of the vector parts.
+        cross: [f64; 3] => "cross",
+        /// Where `pq` and `qp` differ.
+        differs: Differs => "differs",
+        /// Whether `pq = qp`.
+        commute: bool => "commute",
+        /// The lecture's matrix `P` of `p`, 16 numbers row by row, with `pq = P q`.
+        left_matrix: [f64; 16] => "leftMatrix",
+        /// `q*`, `|q|` and `|q|^2`.
+        conjugate: [f64; 4] => "conjugate",
+        norm: f64 => "norm",
+        norm_squared: f64 => "normSquared",
+        /// `q^-1 = q* / |q|^2` and `q q^-1`: `null` for `q = 0`, with the reason in
+        /// `inverseMessage`.
+        inverse: Option<[f64; 4]> => "inverse",
+        inverse_check: Option<[f64; 4]> => "inverseCheck",
+        inverse_message: Option<String> => "inverseMessage",
+        /// `u u' = (-v . v', v x v')` for the vector parts as pure quaternions.
+        pure_product: [f64; 4] => "pureProduct",
+        /// `s q` and `q s` with the real part `s` of `p`.
+        scalar_product: [f64; 4] => "scalarProduct",
+        scalar_product_reversed: [f64; 4] => "scalarProductReversed",
+        /// The table of `1, i, j, k`, 16 cells row by row (rows `p`, columns `q`).
+        basis_table: Vec<BasisCell> => "basisTable",
+        /// `p` and `q` by name when both are basis quaternions, else `null`.
+        basis_pair: Option<BasisPair> => "basisPair",
+    }
+}
+
+impl AlgebraScene {
+    /// The state after a preset, for the page to set (see [`AlgebraScene::preset_pair`]).
+    pub fn preset_state(&self, preset: Preset) -> MathResult<AlgebraState> {
+        let (p, q) = self.preset_pair(preset)?;
+        Ok(AlgebraState {
+            p: components(p),
+            q: components(q),
+        })
+    }
+
+    /// `p` and `q` by name when both are basis quaternions.
+    pub fn basis_pair(&self) -> Option<BasisPair> {
+        let (a, b) = (basis_of(self.p)?, basis_of(self.q)?);
+        let name = |i: usize| BASIS_NAMES[i].to_string();
+        Some(BasisPair {
+            p: name(a),
+            q: name(b),
+            pq: basis_product(a, b)?,
+            qp: basis_product(b, a)?,
+        })
+    }
+
+    /// The multiplication table of `1, i, j, k` (see [`BasisCell`]).
+    pub fn basis_table(&self) -> Vec<BasisCell> {
+        let current = (basis_of(self.p), basis_of(self.q));
+        let mut cells = Vec::with_capacity(16);
+        for (a, b) in (0..4).flat_map(|a| (0..4).map(move |b| (a, b))) {
+            let (Some(p), Some(q), Some(product)) = (basis(a), basis(b), basis_product(a, b))
+            else {
+                continue;
+            };
+            cells.push(BasisCell {
+                row: BASIS_NAMES[a].to_string(),
+                column: BASIS_NAMES[b].to_string(),
+                p: components(p),
+                q: components(q),
+                product,
+                current: current == (Some(a), Some(b)),
+            });
+        }
+        cells
+    }
+}
+
+fn given(name: &str, value: [f64; 4]) -> MathResult<DQuat> {
+    let [w, x, y, z] = value;
+    quat::check_finite(name, quaternion(w, x, y, z))
+}
+
+impl crate::scenes::Scene for AlgebraScene {
+    type State = AlgebraState;
+    type Patch = AlgebraPatch;
+    type Readouts = AlgebraReadouts;
+
+    fn state(&self) -> AlgebraState {
+        AlgebraState {
+            p: components(self.p),
+            q: components(self.q),
+        }
+    }
+
+    /// `p` and `q` together when both are given and the pair is good (so a link with a huge
+    /// `p` and a small `q` works whatever the state before); else each on its own, `p` first.
+    fn set_state(&mut self, patch: AlgebraPatch) -> Vec<crate::record::Refusal> {
+        let mut r = crate::scenes::Refusals::default();
+        if let (Some(p), Some(q)) = (patch.p, patch.q) {
+            let pair = given("p", p).and_then(|p| Ok((p, given("q", q)?)));
+            if let Ok((p, q)) = pair {
+                if self.set_both(p, q).is_ok() {
+                    return r.into_vec();
+                }
+            }
+        }
+        if let Some(p) = patch.p {
+            r.check("p", given("p", p).and_then(|p| self.set(Factor::P, p)));
+        }
+        if let Some(q) = patch.q {
+            r.check("q", given("q", q).and_then(|q| self.set(Factor::Q, q)));
+        }
+        r.into_vec()
+    }
+
+    fn readouts(&self) -> AlgebraReadouts {
+        let [w, x, y, z] = self.differs();
+        let c = self.cross();
+        let inverse = self.inverse();
+        AlgebraReadouts {
+            p: components(self.p),
+            q: components(self.q),
+            sum: components(self.sum()),
+            pq: components(self.pq()),
+            qp: components(self.qp()),
+            commutator: components(self.commutator()),
+            cross: [c.x, c.y, c.z],
+            differs: Differs { w, x, y, z },
+            commute: self.commute(),
+            left_matrix: self.left_matrix(),
+            conjugate: components(self.conjugate()),
+            norm: self.norm(),
+            norm_squared: self.norm_squared(),
+            inverse: inverse.as_ref().ok().map(|q| components(*q)),
+            inverse_check: self.inverse_check().ok().map(components),
+            inverse_message: inverse.err().map(|e| e.to_string()),
+            pure_product: components(self.pure_product()),
+            scalar_product: components(self.scalar_product()),
+            scalar_product_reversed: components(self.scalar_product_reversed()),
+            basis_table: self.basis_table(),
+            basis_pair: self.basis_pair(),
+        }
+    }
+
+    fn frame(&self, view: &crate::picture::Viewport) -> MathResult<Vec<Drawn>> {
+        Ok(AlgebraScene::frame(
+            self,
+            view.width,
+            view.height,
+            view.emphasis,
+        ))
+    }
 }
