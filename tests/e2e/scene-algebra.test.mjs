@@ -1,4 +1,4 @@
-// End-to-end tests of scene 2, quaternion algebra (#algebra), in headless Chromium: presets, the
+// End-to-end tests of the quaternion-algebra scene (#algebra), in headless Chromium: presets, the
 // basis table, typed values, the sliders and bad input change (or keep) the readouts to the
 // values the lecture's formulas give. Expected numbers are derived by hand or computed by the
 // built WASM package in node (web/pkg), independently of the page.
@@ -40,7 +40,7 @@ function product(p, q) {
 
 const message = (page, field) => page.locator(`[data-field="${field}"]`).locator('xpath=following-sibling::span[contains(@class,"field-message")]').textContent();
 
-describe('scene 2: quaternion algebra', () => {
+describe('quaternion algebra', () => {
   test('loads with no problems, shows the starting pair and draws the chart', async () => {
     const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#algebra`);
     try {

@@ -131,14 +131,20 @@ function mountScene(spec, root, settings) {
     refresh();
   });
   ui.controls.append(...controls.filter((c) => c.before).map((c) => c.element), el('div', { class: 'buttons' }, play, reset), ...controls.filter((c) => !c.before).map((c) => c.element));
-  for (const [label, patch] of spec.presets ?? []) {
+  // A preset is `[label, patch]` or `[label, patch, name]`; with a name the button gets
+  // `data-preset="name"` (for tests and styles).
+  for (const [label, patch, name] of spec.presets ?? []) {
     ui.presets.append(
-      button(label, () => {
-        loop.pause();
-        const refused = apply(typeof patch === 'function' ? patch(kit) : patch);
-        showMessage(refused.map((r) => `${r.name}: ${r.message}`).join('; '));
-        refresh();
-      }),
+      button(
+        label,
+        () => {
+          loop.pause();
+          const refused = apply(typeof patch === 'function' ? patch(kit) : patch);
+          showMessage(refused.map((r) => `${r.name}: ${r.message}`).join('; '));
+          refresh();
+        },
+        name ? { dataset: { preset: name } } : {},
+      ),
     );
   }
 

@@ -145,7 +145,8 @@ export default {
         if (r.kind === 'vector') throw new Error(`${name} must be a number, a complex number or a quaternion, not a vector`);
         const q = [0, 0, 0, 0];
         r.value.forEach((v, i) => (q[i] = v));
-        q.forEach((v, i) => scene.setComponent(name, i, v));
+        const refused = scene.setState({ [name]: q }); // AlgebraScene's state: p and q
+        if (refused.length) throw new Error(refused[0].message);
         vars[name] = q;
         goodText[name] = text;
         message.textContent = '';
@@ -270,7 +271,7 @@ export default {
 
     return {
       /** One draw of the chart, for measuring the frame time (the scene has no animation). */
-      frame: () => scene.frame(),
+      frame: () => scene.frame(0),
       /** The state for a link (see `params`): the text as typed, p and q as last accepted. */
       getState: () => ({ source, p: goodText.p, q: goodText.q, decimals: digitsPicker.value }),
       /** Shows a state read from a link; returns messages for p or q the core refused. */
