@@ -11,7 +11,7 @@ import { editors, panels } from './algebra.parts.js';
 const ANY_FINITE = { min: -Number.MAX_VALUE, max: Number.MAX_VALUE };
 
 /** A preset's state comes from the core (some are relative: q = p, q to -q). */
-const preset = (name, label) => [label, ({ scene }) => scene.presetState(name), name];
+const preset = (name, label) => [label, ({ scene }) => scene.presetState(name), { 'data-preset': name }];
 
 export default defineScene({
   id: 'algebra',
