@@ -24,7 +24,10 @@ let ready = null;
 const loadCore = () => (ready ??= init().then(() => core));
 
 /** Every attribute name an element reacts to: the scene and every scene's parameters. */
-const OBSERVED = [...new Set(['scene', 'v', ...SCENES.flatMap((s) => Object.keys(paramsOf(s)))])];
+// A kit scene names its parameters before the core is loaded (its `params` read the core's
+// defaults, which need the loaded core): `paramNames`, plus the settings' names.
+const namesOf = (s) => (s.paramNames ? [...s.paramNames, ...Object.keys(paramsOf({}))] : Object.keys(paramsOf(s)));
+const OBSERVED = [...new Set(['scene', 'v', ...SCENES.flatMap(namesOf)])];
 
 export class QuatPlayground extends HTMLElement {
   static observedAttributes = OBSERVED;
