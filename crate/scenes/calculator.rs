@@ -14,7 +14,7 @@ use crate::error::MathResult;
 use crate::picture::{Drawn, Viewport};
 use crate::quaternion::{components, quaternion};
 use crate::record::Refusal;
-use crate::scenes::algebra::{Algebra as AlgebraScene, ComponentOrder};
+use crate::scenes::algebra::{AlgebraScene, ComponentOrder};
 use crate::scenes::{Refusals, Scene};
 
 /// The source a new calculator shows: one example of each kind of working.
