@@ -42,6 +42,57 @@ pub enum Shape {
     },
 }
 
+impl Shape {
+    /// The same shape with every point mapped by `point` and every radius by `radius` (text
+    /// sizes and arc angles stay): to scale a picture, or to move it to another place.
+    ///
+    /// Example: `shape.map_points(|[x, y]| [x + 10.0, y], |r| r)` moves it 10 px right.
+    pub fn map_points(
+        self,
+        point: impl Fn([f64; 2]) -> [f64; 2],
+        radius: impl Fn(f64) -> f64,
+    ) -> Shape {
+        match self {
+            Shape::Polygon { points } => Shape::Polygon {
+                points: points.into_iter().map(&point).collect(),
+            },
+            Shape::Polyline { points } => Shape::Polyline {
+                points: points.into_iter().map(&point).collect(),
+            },
+            Shape::Circle { center, radius: r } => Shape::Circle {
+                center: point(center),
+                radius: radius(r),
+            },
+            Shape::Arc {
+                center,
+                radius: r,
+                start,
+                end,
+                counterclockwise,
+            } => Shape::Arc {
+                center: point(center),
+                radius: radius(r),
+                start,
+                end,
+                counterclockwise,
+            },
+            Shape::Text {
+                at,
+                text,
+                size,
+                align,
+                bold,
+            } => Shape::Text {
+                at: point(at),
+                text,
+                size,
+                align,
+                bold,
+            },
+        }
+    }
+}
+
 /// How a shape is filled and outlined. Alphas are in [0, 1].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Paint {

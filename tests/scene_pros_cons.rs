@@ -1,7 +1,8 @@
-//! Scene 7, the lecture's pros and cons: "memory efficient (4 floats for any arbitrary rotation
+//! The lecture's pros and cons (`pros-cons`): "memory efficient (4 floats for any arbitrary rotation
 //! compared to 9 for a rotation matrix)", drift when many small rotations are composed in f32
 //! (and what renormalizing does), and "harder to comprehend": a quaternion's numbers decoded to
-//! an axis, an angle and Euler angles. In Chromium also the scene class's real pixels.
+//! an axis, an angle and Euler angles; the scene contract (state as given, refusals by name,
+//! named readouts). In Chromium also the scene class's real pixels, driven by plain JS objects.
 
 mod common;
 
@@ -10,7 +11,7 @@ use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI, TAU};
 use common::*;
 use glam::{DMat3, DQuat, DVec3, Mat3, Quat};
 use quaternion_playground::picture::{Drawn, Shape};
-use quaternion_playground::quaternion::{neg, quaternion};
+use quaternion_playground::quaternion::{components, neg, quaternion};
 use quaternion_playground::scenes::pros_cons::*;
 use quaternion_playground::MathError;
 use wasm_bindgen_test::*;
@@ -274,7 +275,7 @@ fn renormalizing_every_k_steps_and_never() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn a_bad_experiment_is_refused_and_the_last_good_one_stays() {
-    let mut scene = ProsCons::new();
+    let mut scene = ProsConsScene::new();
     let before = scene.series().clone();
     let good = before.settings;
     let cases = [
@@ -322,7 +323,7 @@ fn a_bad_experiment_is_refused_and_the_last_good_one_stays() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_scene_starts_with_1e5_steps_and_switching_renormalizing_lowers_the_final_error() {
-    let mut scene = ProsCons::new();
+    let mut scene = ProsConsScene::new();
     let s = scene.last();
     assert_eq!(s.step, 100_000);
     assert!(!scene.renormalize());
@@ -358,7 +359,7 @@ fn ninety_degrees_about_x_reads_as_axis_x_angle_pi_over_2_and_a_pure_roll() {
 fn one_eighty_about_y_is_0_0_1_0() {
     // q = (cos 90deg, sin 90deg (0, 1, 0)) = (0, 0, 1, 0). As ZYX with the pitch in
     // [-90deg, 90deg]: Ry(pi) = diag(-1, 1, -1) = Rz(pi) Ry(0) Rx(pi), so yaw = roll = pi.
-    let mut scene = ProsCons::new();
+    let mut scene = ProsConsScene::new();
     scene.set_axis_angle(DVec3::Y, PI).expect("axis");
     let r = scene.reading();
     assert_quat("q", r.q, quaternion(0.0, 0.0, 1.0, 0.0), 1e-15);
@@ -371,7 +372,7 @@ fn one_eighty_about_y_is_0_0_1_0() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn q_and_minus_q_are_the_same_rotation_with_different_numbers() {
-    let mut scene = ProsCons::new();
+    let mut scene = ProsConsScene::new();
     scene
         .set_axis_angle(DVec3::new(1.0, 2.0, 2.0), 2.0)
         .expect("axis");
@@ -397,7 +398,7 @@ fn the_gimbal_lock_pose_is_flagged() {
     // (cos(a/2), 0, 0, sin(a/2)) and (c, 0, c, 0), c = 1/sqrt 2:
     // q = c (cos(a/2), -sin(a/2), cos(a/2), sin(a/2)).
     let a: f64 = 0.7;
-    let mut scene = ProsCons::new();
+    let mut scene = ProsConsScene::new();
     scene.set_euler(a, FRAC_PI_2, 0.0).expect("finite");
     let r = scene.reading();
     let (s, co) = (a / 2.0).sin_cos();
@@ -422,7 +423,7 @@ fn a_typed_non_unit_quaternion_reads_as_q_over_its_norm() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_zero_quaternion_is_refused_and_the_last_good_one_stays() {
-    let mut scene = ProsCons::new();
+    let mut scene = ProsConsScene::new();
     let before = *scene.reading();
     assert!(matches!(
         scene.set_quaternion(quaternion(0.0, 0.0, 0.0, 0.0)),
@@ -471,7 +472,7 @@ fn power_of_ten_tick_labels() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_picture_has_memory_bars_log_log_ticks_and_a_legend() {
-    let mut scene = ProsCons::new();
+    let mut scene = ProsConsScene::new();
     let drawn = scene.frame(640.0, 480.0, 1.0);
     let t = texts(&drawn);
     for want in [
@@ -509,7 +510,7 @@ fn the_picture_has_memory_bars_log_log_ticks_and_a_legend() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_picture_stays_inside_the_canvas_in_every_size_and_in_lecture_mode() {
-    let scene = ProsCons::new();
+    let scene = ProsConsScene::new();
     for (w, h, e) in [
         (640.0, 480.0, 1.0),
         (900.0, 675.0, 1.0),
@@ -539,7 +540,7 @@ fn the_cube_of_the_quaternion_stays_inside_its_inset_in_every_orientation() {
     // and the inset takes the right 190 units (0.3 * 640 = 192, capped at 190), from x = 442.
     // The cube's shapes sit on layers 200 to 300 (above the panels at 300, below the plot).
     let mut rng = Rng::new(7);
-    let mut scene = ProsCons::new();
+    let mut scene = ProsConsScene::new();
     for _ in 0..50 {
         scene.set_quaternion(rng.unit_quaternion()).expect("unit");
         let drawn = scene.frame(640.0, 480.0, 1.0);
@@ -586,11 +587,266 @@ fn lecture_mode_enlarges_the_picture_only_as_far_as_it_fits() {
     );
 }
 
+// ---------------------------------------------------------------------------------------------
+// The scene contract
+// ---------------------------------------------------------------------------------------------
+
+mod contract {
+    use super::*;
+    use crate::common::contract::{contract_holds, refuses};
+    use quaternion_playground::scenes::Scene;
+
+    /// A state unlike the defaults in every field, as a student would type it: an axis of
+    /// length 5.4, a step angle past a turn, a quaternion of length 2 sqrt 2.
+    fn given() -> ProsConsState {
+        ProsConsState {
+            steps: "1000".into(),
+            step_angle: 7.0,
+            axis: [0.0, 2.0, -5.0],
+            renormalize: true,
+            interval: "10".into(),
+            q: [2.0, 0.0, 0.0, -2.0],
+            seed: 7.0,
+            camera: [1.25, -0.5],
+        }
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_state_comes_back_exactly_as_given() {
+        contract_holds::<ProsConsScene>(given());
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_defaults_are_1e5_steps_of_0_01_about_1_2_3_and_90_degrees_about_x() {
+        let d = ProsConsScene::defaults();
+        assert_eq!(d.steps, "100000");
+        assert_eq!(d.step_angle, 0.01);
+        assert_eq!(d.axis, [1.0, 2.0, 3.0], "the axis as given, not normalized");
+        assert!(!d.renormalize);
+        assert_eq!(d.interval, "1");
+        assert_eq!(d.q, [FRAC_1_SQRT_2, FRAC_1_SQRT_2, 0.0, 0.0]);
+        assert_eq!(d.seed, 0.0);
+        assert_eq!(d.camera, [0.6, 0.45]);
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn every_kind_of_bad_input_is_refused_by_name_and_the_value_before_stays() {
+        let mut s = ProsConsScene::default();
+        let patch = |f: &dyn Fn(&mut ProsConsPatch)| {
+            let mut p = ProsConsPatch::default();
+            f(&mut p);
+            p
+        };
+        for (steps, words) in [
+            ("2000000", "whole number from 1 to 1000000"),
+            ("0", "whole number from 1"),
+            ("1e3", "\"1e3\" was given"),
+            ("1000.5", "whole number"),
+            ("abc", "whole number"),
+        ] {
+            let p = patch(&|p| p.steps = Some(steps.into()));
+            refuses(&mut s, p, "steps", words);
+        }
+        refuses(
+            &mut s,
+            patch(&|p| p.step_angle = Some(f64::NAN)),
+            "step-angle",
+            "step angle",
+        );
+        refuses(
+            &mut s,
+            patch(&|p| p.axis = Some([0.0, 0.0, 0.0])),
+            "axis",
+            "has no direction",
+        );
+        refuses(
+            &mut s,
+            patch(&|p| p.axis = Some([1.0, f64::INFINITY, 0.0])),
+            "axis",
+            "",
+        );
+        for k in ["0", "-1", "every"] {
+            let p = patch(&|p| p.interval = Some(k.into()));
+            refuses(&mut s, p, "interval", "renormalizing interval k");
+        }
+        refuses(
+            &mut s,
+            patch(&|p| p.q = Some([0.0, 0.0, 0.0, 0.0])),
+            "q",
+            "zero quaternion",
+        );
+        refuses(
+            &mut s,
+            patch(&|p| p.q = Some([f64::NAN, 0.0, 0.0, 0.0])),
+            "q",
+            "",
+        );
+        for seed in [1.5, -1.0, 5e9] {
+            let p = patch(&|p| p.seed = Some(seed));
+            refuses(&mut s, p, "seed", "whole number from 0 to 4294967295");
+        }
+        refuses(
+            &mut s,
+            patch(&|p| p.camera = Some([f64::NAN, 0.0])),
+            "camera",
+            "yaw",
+        );
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn one_bad_part_of_the_experiment_does_not_stop_the_others() {
+        let mut s = ProsConsScene::default();
+        let refused = s.set_state(ProsConsPatch {
+            steps: Some("1000".into()),
+            axis: Some([0.0, 0.0, 0.0]),
+            interval: Some("10".into()),
+            ..Default::default()
+        });
+        assert_eq!(refused.len(), 1);
+        assert_eq!(refused[0].name, "axis");
+        let state = s.state();
+        assert_eq!(
+            (state.steps.as_str(), state.interval.as_str()),
+            ("1000", "10")
+        );
+        assert_eq!(state.axis, [1.0, 2.0, 3.0], "the axis before stays");
+        assert_eq!(
+            s.readouts().errors.steps,
+            1000.0,
+            "the experiment ran with N = 1000"
+        );
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_readouts_of_2_0_0_2_are_90_degrees_about_z_and_no_rotation_has_no_drift() {
+        let mut s = ProsConsScene::default();
+        let refused = s.set_state(ProsConsPatch {
+            q: Some([2.0, 0.0, 0.0, 2.0]),
+            steps: Some("1000".into()),
+            step_angle: Some(0.0),
+            renormalize: Some(true),
+            ..Default::default()
+        });
+        assert!(refused.is_empty(), "{refused:?}");
+        let r = s.readouts();
+        let g = &r.reading;
+        // By hand: |q| = sqrt(4 + 4) = 2 sqrt 2; q / |q| = (1/sqrt 2, 0, 0, 1/sqrt 2), so
+        // cos(theta/2) = sin(theta/2) = 1/sqrt 2, theta = pi/2, and (x, y, z) / sin(theta/2) is
+        // the axis (0, 0, 1): a pure yaw of pi/2 in ZYX, far from the gimbal lock.
+        assert_eq!(g.q, [2.0, 0.0, 0.0, 2.0], "q as given");
+        assert_close("|q|", g.norm, 2.0 * 2f64.sqrt(), 1e-15);
+        assert_all_close(
+            "q/|q|",
+            &g.unit,
+            &[FRAC_1_SQRT_2, 0.0, 0.0, FRAC_1_SQRT_2],
+            1e-15,
+        );
+        assert_all_close("axis", &g.axis, &[0.0, 0.0, 1.0], 1e-15);
+        assert_close("angle", g.angle, FRAC_PI_2, 1e-15);
+        assert_close("cos", g.cos_half, FRAC_1_SQRT_2, 1e-15);
+        assert_close("sin", g.sin_half, FRAC_1_SQRT_2, 1e-15);
+        assert_all_close("euler", &g.euler, &[FRAC_PI_2, 0.0, 0.0], 1e-12);
+        assert!(!g.gimbal_lock);
+        assert_eq!(r.source, "typed");
+        // By hand: a step angle of 0 is the step (1, 0, 0, 0), exact in f32, so q stays
+        // (1, 0, 0, 0) and R stays I: every error is exactly 0, at N = 1000.
+        let e = &r.errors;
+        assert_eq!(e.steps, 1000.0);
+        assert!(e.renormalized);
+        for v in [
+            e.quaternion,
+            e.matrix,
+            e.quaternion_angle,
+            e.matrix_angle,
+            e.reference,
+            e.quaternion_raw,
+            e.matrix_raw,
+        ] {
+            assert_eq!(v, 0.0);
+        }
+        // The memory table: 3, 4, 9, 16 floats of 4 bytes (f32) or 8 (f64).
+        let rows: Vec<[f64; 3]> = r
+            .memory
+            .iter()
+            .map(|m| [m.floats, m.bytes_f32, m.bytes_f64])
+            .collect();
+        assert_eq!(
+            rows,
+            vec![
+                [3.0, 12.0, 24.0],
+                [4.0, 16.0, 32.0],
+                [9.0, 36.0, 72.0],
+                [16.0, 64.0, 128.0]
+            ]
+        );
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_source_of_q_follows_from_q_and_the_seed() {
+        let mut s = ProsConsScene::default();
+        assert_eq!(s.readouts().source, "preset: 90° about x");
+        // "Random q": the next seed and its quaternion, as the readouts give them.
+        let next = s.readouts().next_random;
+        assert_eq!(next, components(random_quaternion(1)));
+        s.set_state(ProsConsPatch {
+            seed: Some(1.0),
+            q: Some(next),
+            ..Default::default()
+        });
+        assert_eq!(s.readouts().source, "random, seed 1");
+        for (i, named) in s.readouts().named.into_iter().enumerate() {
+            assert_eq!(named.label, NAMED_QUATERNIONS[i]);
+            s.set_state(ProsConsPatch {
+                q: Some(named.q),
+                ..Default::default()
+            });
+            assert_eq!(s.readouts().source, format!("preset: {}", named.label));
+            s.set_state(ProsConsPatch {
+                q: Some(named.q.map(|v| -v)),
+                ..Default::default()
+            });
+            assert!(s.readouts().source.contains("same rotation"));
+        }
+        let gimbal = s.readouts().named[2].q;
+        s.set_state(ProsConsPatch {
+            q: Some(gimbal),
+            ..Default::default()
+        });
+        assert!(
+            s.readouts().reading.gimbal_lock,
+            "the third preset is the gimbal lock"
+        );
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_records_declare_their_link_names_and_typescript_types() {
+        use crate::common::contract::declared_fields;
+        assert_eq!(
+            declared_fields::<ProsConsState>(),
+            [
+                "steps: string",
+                "step-angle: number",
+                "axis: [number, number, number]",
+                "renormalize: boolean",
+                "interval: string",
+                "q: [number, number, number, number]",
+                "seed: number",
+                "camera: [number, number]"
+            ]
+        );
+        let readouts = declared_fields::<ProsConsReadouts>();
+        assert!(readouts.contains(&"reading: ProsConsReading".to_string()));
+        assert!(readouts.contains(&"memory: ProsConsMemory[]".to_string()));
+    }
+}
+
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
+    use js_sys::{Array, Object, Reflect};
     use quaternion_playground::bindings::ProsConsScene;
     use quaternion_playground::renderer::BACKGROUND;
+    use wasm_bindgen::{JsCast, JsValue};
     use web_sys::CanvasRenderingContext2d;
 
     const W: f64 = 480.0;
@@ -633,6 +889,39 @@ mod in_the_browser {
         assert!(blue > 200, "matrix blue pixels: {blue}");
     }
 
+    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
+        let o = Object::new();
+        for (k, v) in pairs {
+            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
+        }
+        o.into()
+    }
+
+    fn get(o: &JsValue, k: &str) -> JsValue {
+        Reflect::get(o, &JsValue::from_str(k)).expect("get")
+    }
+
+    /// `readouts().errors[name]`.
+    fn error(scene: &ProsConsScene, name: &str) -> f64 {
+        let readouts: JsValue = scene.readouts().into();
+        get(&get(&readouts, "errors"), name)
+            .as_f64()
+            .expect("a number")
+    }
+
+    /// `setState(patch)`: the names refused.
+    fn set(scene: &mut ProsConsScene, patch: &[(&str, JsValue)]) -> Vec<String> {
+        let refused: Array = scene
+            .set_state(object(patch).unchecked_ref())
+            .map_err(|_| "an object")
+            .expect("an object")
+            .unchecked_into();
+        refused
+            .iter()
+            .map(|r| get(&r, "name").as_string().expect("a name"))
+            .collect()
+    }
+
     #[wasm_bindgen_test]
     fn switching_renormalizing_on_changes_the_pixels_and_lowers_the_readout() {
         let ctx = canvas();
@@ -641,11 +930,11 @@ mod in_the_browser {
             .expect("a scene");
         scene.draw().map_err(|_| "draw").expect("draw");
         let off = pixels(&ctx);
-        let before = scene.final_errors().get(1).as_f64().expect("a number");
-        scene.set_renormalize(true);
+        let before = error(&scene, "quaternion");
+        assert!(set(&mut scene, &[("renormalize", JsValue::TRUE)]).is_empty());
         scene.draw().map_err(|_| "draw").expect("draw");
         let on = pixels(&ctx);
-        let after = scene.final_errors().get(1).as_f64().expect("a number");
+        let after = error(&scene, "quaternion");
         let differ = off
             .chunks(4)
             .zip(on.chunks(4))
@@ -660,19 +949,28 @@ mod in_the_browser {
         let mut scene = ProsConsScene::new(canvas(), W, H, 1.0)
             .map_err(|_| "new")
             .expect("a scene");
-        let before = scene.final_errors().to_vec();
-        assert!(scene.set_drift(2e6, 0.01, 1.0, 2.0, 3.0, 1.0).is_err());
-        assert!(scene.set_drift(1e3, 0.01, 0.0, 0.0, 0.0, 1.0).is_err());
-        assert!(scene.set_drift(1e3, 0.01, 1.0, 2.0, 3.0, 0.5).is_err());
-        let after = scene.final_errors().to_vec();
-        assert_eq!(before.len(), after.len());
-        for (a, b) in before.iter().zip(&after) {
-            assert_eq!(a.as_f64(), b.as_f64());
-        }
-        scene
-            .set_drift(1e3, 0.01, 1.0, 2.0, 3.0, 1.0)
-            .map_err(|_| "set")
-            .expect("a good experiment");
-        assert_eq!(scene.final_errors().get(0).as_f64(), Some(1e3));
+        let errors = |scene: &ProsConsScene| {
+            let r: JsValue = scene.readouts().into();
+            js_sys::JSON::stringify(&get(&r, "errors")).expect("json")
+        };
+        let before = errors(&scene);
+        let axis: Array = [0.0, 0.0, 0.0]
+            .iter()
+            .map(|v| JsValue::from_f64(*v))
+            .collect();
+        assert_eq!(set(&mut scene, &[("steps", "2000000".into())]), ["steps"]);
+        assert_eq!(set(&mut scene, &[("axis", axis.into())]), ["axis"]);
+        assert_eq!(set(&mut scene, &[("interval", "0.5".into())]), ["interval"]);
+        assert_eq!(
+            set(&mut scene, &[("steps", JsValue::from_f64(1e3))]),
+            ["steps"],
+            "N is the link's text"
+        );
+        assert_eq!(errors(&scene), before, "the experiment stays");
+        assert!(set(&mut scene, &[("steps", "1000".into())]).is_empty());
+        assert_eq!(error(&scene, "steps"), 1e3);
+        let state: JsValue = scene.state().into();
+        assert_eq!(get(&state, "steps").as_string().as_deref(), Some("1000"));
+        assert!(scene.set_state(JsValue::NULL.unchecked_ref()).is_err());
     }
 }

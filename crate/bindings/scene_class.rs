@@ -113,7 +113,12 @@ macro_rules! scene_class {
             pub fn draw(&self) -> Result<(), wasm_bindgen::JsError> {
                 let drawn = $crate::scenes::Scene::frame(&self.scene, &self.surface.view)
                     .map_err($crate::bindings::js_error)?;
-                self.surface.paint(&drawn)
+                let view = $crate::scenes::Scene::painted(&self.scene, &self.surface.view);
+                if view == self.surface.view {
+                    return self.surface.paint(&drawn);
+                }
+                $crate::renderer::draw(&self.surface.ctx, &drawn, view)
+                    .map_err(|e| wasm_bindgen::JsError::new(&format!("drawing on the canvas failed: {e:?}")))
             }
 
             /// Turns the camera by `dYaw` and `dPitch` radians (pitch kept within +-1.5).

@@ -63,6 +63,12 @@ pub trait Scene: Default {
     /// The shapes of one frame on `view` (CSS pixels; text and lines scaled by its emphasis).
     fn frame(&self, view: &Viewport) -> MathResult<Vec<Drawn>>;
 
+    /// The viewport the renderer draws the frame with: `view`, unless the scene fits the
+    /// emphasis to its layout (then text and lines are drawn with that emphasis).
+    fn painted(&self, view: &Viewport) -> Viewport {
+        *view
+    }
+
     /// The orbiting camera, for scenes that have one.
     fn camera_mut(&mut self) -> Option<&mut Camera> {
         None

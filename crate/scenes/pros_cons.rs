@@ -1,4 +1,4 @@
-//! Scene 7, the lecture's pros and cons of quaternions, as pure math:
+//! The lecture's pros and cons of quaternions (`pros-cons`), as pure math:
 //!
 //! - **Memory**: 4 floats for any rotation, against 9 for a 3x3 rotation matrix and 16 for a 4x4
 //!   one, read off the real glam types with `std::mem::size_of` (f32 and f64), with Euler
@@ -22,7 +22,9 @@ use glam::{DMat3, DQuat, DVec3, Mat3, Mat4, Quat, Vec3};
 use crate::error::{finite, MathError, MathResult};
 use crate::euler::{from_euler, to_euler, EulerOrder};
 use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape, BACKGROUND};
-use crate::quaternion::{conjugate, hamilton_product, neg, norm, normalize, quaternion, IDENTITY};
+use crate::quaternion::{
+    components, conjugate, hamilton_product, neg, norm, normalize, quaternion, IDENTITY,
+};
 use crate::rotation::{axis_direction, rotation_axis, rotation_quaternion, to_axis_angle};
 use crate::scene::{lighten, spinner_frame, Camera};
 
@@ -378,17 +380,19 @@ pub fn random_quaternion(seed: u32) -> DQuat {
 /// The scene's state: the drift experiment (cached), whether the renormalized curves are shown,
 /// the quaternion being read and the camera of its picture.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ProsCons {
+pub struct ProsConsScene {
     series: DriftSeries,
     renormalize: bool,
     reading: Reading,
+    /// The seed of the last "Random q" (0: none yet).
+    seed: u32,
     /// The camera of the small cube picture (drag to orbit).
     pub camera: Camera,
 }
 
-impl Default for ProsCons {
-    fn default() -> ProsCons {
-        ProsCons::new()
+impl Default for ProsConsScene {
+    fn default() -> ProsConsScene {
+        ProsConsScene::new()
     }
 }
 
@@ -407,10 +411,10 @@ fn first_reading() -> Reading {
     }
 }
 
-impl ProsCons {
+impl ProsConsScene {
     /// The default experiment (1e5 steps of 0.01 rad about (1, 2, 3), renormalizing off,
     /// k = 1) and the quaternion of 90 degrees about x.
-    pub fn new() -> ProsCons {
+    pub fn new() -> ProsConsScene {
         let settings = DriftSettings::default();
         let series = run_drift(settings).unwrap_or(DriftSeries {
             settings,
@@ -419,10 +423,11 @@ impl ProsCons {
         let h = std::f64::consts::FRAC_1_SQRT_2;
         let reading =
             read_quaternion(quaternion(h, h, 0.0, 0.0)).unwrap_or_else(|_| first_reading());
-        ProsCons {
+        ProsConsScene {
             series,
             renormalize: false,
             reading,
+            seed: 0,
             camera: Camera::default(),
         }
     }
@@ -877,50 +882,9 @@ struct Pen {
 }
 
 impl Pen {
-    fn at(&self, p: [f64; 2]) -> [f64; 2] {
-        [p[0] * self.e, p[1] * self.e]
-    }
-
     fn push(&mut self, depth: f64, shape: Shape, paint: Paint) {
         let e = self.e;
-        let shape = match shape {
-            Shape::Polygon { points } => Shape::Polygon {
-                points: points.into_iter().map(|p| self.at(p)).collect(),
-            },
-            Shape::Polyline { points } => Shape::Polyline {
-                points: points.into_iter().map(|p| self.at(p)).collect(),
-            },
-            Shape::Circle { center, radius } => Shape::Circle {
-                center: self.at(center),
-                radius: radius * e,
-            },
-            Shape::Arc {
-                center,
-                radius,
-                start,
-                end,
-                counterclockwise,
-            } => Shape::Arc {
-                center: self.at(center),
-                radius: radius * e,
-                start,
-                end,
-                counterclockwise,
-            },
-            Shape::Text {
-                at,
-                text,
-                size,
-                align,
-                bold,
-            } => Shape::Text {
-                at: self.at(at),
-                text,
-                size,
-                align,
-                bold,
-            },
-        };
+        let shape = shape.map_points(|p| [p[0] * e, p[1] * e], |r| r * e);
         self.drawn.push(Drawn {
             depth,
             shape,
@@ -930,45 +894,7 @@ impl Pen {
 
     /// A shape drawn for a viewport at `(dx, dy)` (layout units), moved there.
     fn place(&mut self, d: Drawn, dx: f64, dy: f64) {
-        let shift = |p: [f64; 2]| [p[0] + dx, p[1] + dy];
-        let shape = match d.shape {
-            Shape::Polygon { points } => Shape::Polygon {
-                points: points.into_iter().map(shift).collect(),
-            },
-            Shape::Polyline { points } => Shape::Polyline {
-                points: points.into_iter().map(shift).collect(),
-            },
-            Shape::Circle { center, radius } => Shape::Circle {
-                center: shift(center),
-                radius,
-            },
-            Shape::Arc {
-                center,
-                radius,
-                start,
-                end,
-                counterclockwise,
-            } => Shape::Arc {
-                center: shift(center),
-                radius,
-                start,
-                end,
-                counterclockwise,
-            },
-            Shape::Text {
-                at,
-                text,
-                size,
-                align,
-                bold,
-            } => Shape::Text {
-                at: shift(at),
-                text,
-                size,
-                align,
-                bold,
-            },
-        };
+        let shape = d.shape.map_points(|p| [p[0] + dx, p[1] + dy], |r| r);
         self.push(d.depth, shape, d.paint);
     }
 
@@ -1207,5 +1133,329 @@ fn count_text(n: u32) -> String {
         power_of_ten(d as i32)
     } else {
         n.to_string()
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The scene contract
+// ---------------------------------------------------------------------------------------------
+
+crate::record! {
+    /// The pros-and-cons scene's state as given: the link's parameters (README, "Links").
+    pub struct ProsConsState, patch ProsConsPatch {
+        /// `N`, the number of small rotations, as a whole number in decimal ("100000"), 1 to 1e6.
+        steps: String => "steps",
+        /// The small rotation's angle, radians, as given (not wrapped).
+        step_angle: f64 => "step-angle",
+        /// The small rotation's axis as given (any nonzero length).
+        axis: [f64; 3] => "axis",
+        /// Whether the renormalized curves are shown (and read out).
+        renormalize: bool => "renormalize",
+        /// `k`: renormalize every `k` steps, a whole number in decimal ("1"), at least 1.
+        interval: String => "interval",
+        /// The quaternion being read, `[w, x, y, z]` as given (any nonzero length).
+        q: [f64; 4] => "q",
+        /// The seed of the last "Random q" (0: none yet; the next press uses `seed + 1`).
+        seed: f64 => "seed",
+        /// The cube picture's camera: yaw and pitch, radians.
+        camera: [f64; 2] => "camera",
+    }
+}
+
+crate::record! {
+    /// The quaternion being read and its decoding (see [`Reading`]).
+    pub struct ProsConsReading {
+        /// `q` as given, `[w, x, y, z]`.
+        q: [f64; 4] => "q",
+        /// `|q|`.
+        norm: f64 => "norm",
+        /// `q / |q|`.
+        unit: [f64; 4] => "unit",
+        /// The unit rotation axis of `q / |q|`.
+        axis: [f64; 3] => "axis",
+        /// The rotation angle, radians in [0, pi].
+        angle: f64 => "angle",
+        /// `cos(theta/2)` and `sin(theta/2)`.
+        cos_half: f64 => "cosHalf",
+        sin_half: f64 => "sinHalf",
+        /// The ZYX Euler angles `[yaw, pitch, roll]`, radians.
+        euler: [f64; 3] => "euler",
+        /// Whether the pitch is +-90 degrees.
+        gimbal_lock: bool => "gimbalLock",
+    }
+}
+
+crate::record! {
+    /// The drift experiment's errors at step N. The first four are the renormalized ones when
+    /// renormalizing is on, else the plain ones; angles in radians.
+    pub struct ProsConsErrors {
+        /// N.
+        steps: f64 => "steps",
+        /// `||q| - 1|` of the f32 quaternion.
+        quaternion: f64 => "quaternion",
+        /// `max |R R^T - I|` of the f32 matrix.
+        matrix: f64 => "matrix",
+        /// The rotation angle error of the quaternion and of the matrix.
+        quaternion_angle: f64 => "quaternionAngle",
+        matrix_angle: f64 => "matrixAngle",
+        /// `||q| - 1|` of the f64 reference.
+        reference: f64 => "reference",
+        /// The quaternion's and the matrix's errors without renormalizing.
+        quaternion_raw: f64 => "quaternionRaw",
+        matrix_raw: f64 => "matrixRaw",
+        /// Whether the first four are the renormalized errors.
+        renormalized: bool => "renormalized",
+    }
+}
+
+crate::record! {
+    /// One row of the memory table ([`memory_table`]).
+    pub struct ProsConsMemory {
+        name: String => "name",
+        types: String => "types",
+        floats: f64 => "floats",
+        bytes_f32: f64 => "bytesF32",
+        bytes_f64: f64 => "bytesF64",
+    }
+}
+
+crate::record! {
+    /// A quaternion a preset sets, with the preset's name (see [`NAMED_QUATERNIONS`]).
+    pub struct ProsConsNamed {
+        label: String => "label",
+        q: [f64; 4] => "q",
+    }
+}
+
+crate::record! {
+    /// Every number the pros-and-cons scene shows.
+    pub struct ProsConsReadouts {
+        /// The quaternion being read, decoded.
+        reading: ProsConsReading => "reading",
+        /// Where `q` came from: "preset: 90° about x", "random, seed 3", "typed", ...
+        source: String => "source",
+        /// The quaternion the next "Random q" gives (seed + 1).
+        next_random: [f64; 4] => "nextRandom",
+        /// The presets' quaternions, by label.
+        named: Vec<ProsConsNamed> => "named",
+        /// The drift experiment's errors at step N.
+        errors: ProsConsErrors => "errors",
+        /// The memory table, rows Euler angles, quaternion, 3x3 matrix, 4x4 matrix.
+        memory: Vec<ProsConsMemory> => "memory",
+    }
+}
+
+/// The labels of the quaternions the presets set, in the order of [`named_quaternions`].
+pub const NAMED_QUATERNIONS: [&str; 3] = [
+    "90° about x",
+    "180° about y",
+    "ZYX yaw 30°, pitch 90°, roll 0",
+];
+
+/// The quaternions of [`NAMED_QUATERNIONS`]: `(cos 45°, sin 45°, 0, 0)` (the default), the
+/// rotation by pi about y, and the gimbal-lock pose `q_z(30°) q_y(90°)`.
+pub fn named_quaternions() -> [DQuat; 3] {
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    [
+        quaternion(h, h, 0.0, 0.0),
+        rotation_axis(DVec3::Y, std::f64::consts::PI).unwrap_or(IDENTITY),
+        from_euler(
+            READING_ORDER,
+            30f64.to_radians(),
+            std::f64::consts::FRAC_PI_2,
+            0.0,
+        )
+        .unwrap_or(IDENTITY),
+    ]
+}
+
+/// A whole number written in decimal with no sign, no leading zeros and no exponent (so it
+/// reads back the same), from `min` up.
+fn whole_number(what: &str, text: &str, min: u32, max: u32, why: &str) -> Result<u32, String> {
+    match text.parse::<u32>() {
+        Ok(n) if n.to_string() == text && (min..=max).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "{what} must be a whole number from {min} to {max}{why}; \"{}\" was given",
+            text.chars().take(20).collect::<String>()
+        )),
+    }
+}
+
+impl ProsConsScene {
+    /// Where the quaternion being read came from, derived from `q` and the seed (so a link
+    /// shows the same as the page that made it).
+    pub fn source(&self) -> String {
+        let q = self.reading.q;
+        let same = |a: DQuat, b: DQuat| components(a) == components(b);
+        for (label, named) in NAMED_QUATERNIONS.iter().zip(named_quaternions()) {
+            if same(q, named) {
+                return format!("preset: {label}");
+            }
+            if same(q, neg(named)) {
+                return format!("preset: −q of {label} (same rotation)");
+            }
+        }
+        if self.seed > 0 {
+            let random = random_quaternion(self.seed);
+            if same(q, random) {
+                return format!("random, seed {}", self.seed);
+            }
+            if same(q, neg(random)) {
+                return format!("−q of random, seed {} (same rotation)", self.seed);
+            }
+        }
+        "typed".to_string()
+    }
+}
+
+impl crate::scenes::Scene for ProsConsScene {
+    type State = ProsConsState;
+    type Patch = ProsConsPatch;
+    type Readouts = ProsConsReadouts;
+
+    fn state(&self) -> ProsConsState {
+        let s = self.series.settings;
+        ProsConsState {
+            steps: s.steps.to_string(),
+            step_angle: s.step_angle,
+            axis: s.axis.to_array(),
+            renormalize: self.renormalize,
+            interval: s.interval.to_string(),
+            q: components(self.reading.q),
+            seed: f64::from(self.seed),
+            camera: self.camera.orbit_angles(),
+        }
+    }
+
+    fn set_state(&mut self, p: ProsConsPatch) -> Vec<crate::record::Refusal> {
+        let mut r = crate::scenes::Refusals::default();
+        // The experiment: each part checked alone (refused by name), then run once.
+        let mut next = self.series.settings;
+        if let Some(text) = p.steps {
+            let why = " (1e6), so the experiment stays fast";
+            match whole_number("the number of steps N", &text, 1, MAX_STEPS, why) {
+                Ok(n) => next.steps = n,
+                Err(e) => r.say("steps", e),
+            }
+        }
+        if let Some(angle) = p.step_angle {
+            match finite("the step angle", angle) {
+                Ok(_) => next.step_angle = angle,
+                Err(e) => r.refuse("step-angle", e),
+            }
+        }
+        if let Some([x, y, z]) = p.axis {
+            let axis = DVec3::new(x, y, z);
+            match axis_direction(axis) {
+                Ok(_) => next.axis = axis,
+                Err(e) => r.refuse("axis", e),
+            }
+        }
+        if let Some(text) = p.interval {
+            let what = "the renormalizing interval k";
+            match whole_number(what, &text, 1, u32::MAX, " (steps)") {
+                Ok(k) => next.interval = k,
+                Err(e) => r.say("interval", e),
+            }
+        }
+        if let Err(e) = self.set_drift(next) {
+            r.refuse("steps", e);
+        }
+        if let Some(on) = p.renormalize {
+            self.renormalize = on;
+        }
+        if let Some(seed) = p.seed {
+            if seed.fract() == 0.0 && (0.0..=f64::from(u32::MAX)).contains(&seed) {
+                self.seed = seed as u32;
+            } else {
+                r.say(
+                    "seed",
+                    format!(
+                        "the seed must be a whole number from 0 to {}; {seed} was given",
+                        u32::MAX
+                    ),
+                );
+            }
+        }
+        if let Some([w, x, y, z]) = p.q {
+            r.check("q", self.set_quaternion(quaternion(w, x, y, z)));
+        }
+        if let Some([yaw, pitch]) = p.camera {
+            r.check("camera", self.camera.set_orbit(yaw, pitch));
+        }
+        r.into_vec()
+    }
+
+    fn readouts(&self) -> ProsConsReadouts {
+        let g = &self.reading;
+        let last = self.last();
+        let on = self.renormalize;
+        let next_seed = self.seed.wrapping_add(1).max(1);
+        ProsConsReadouts {
+            reading: ProsConsReading {
+                q: components(g.q),
+                norm: g.norm,
+                unit: components(g.unit),
+                axis: g.axis.to_array(),
+                angle: g.angle,
+                cos_half: g.half_cos_sin[0],
+                sin_half: g.half_cos_sin[1],
+                euler: g.euler,
+                gimbal_lock: g.gimbal_lock,
+            },
+            source: self.source(),
+            next_random: components(random_quaternion(next_seed)),
+            named: NAMED_QUATERNIONS
+                .iter()
+                .zip(named_quaternions())
+                .map(|(label, q)| ProsConsNamed {
+                    label: label.to_string(),
+                    q: components(q),
+                })
+                .collect(),
+            errors: ProsConsErrors {
+                steps: f64::from(last.step),
+                quaternion: last.quaternion.pick(on),
+                matrix: last.matrix.pick(on),
+                quaternion_angle: last.quaternion_angle.pick(on),
+                matrix_angle: last.matrix_angle.pick(on),
+                reference: last.reference,
+                quaternion_raw: last.quaternion.raw,
+                matrix_raw: last.matrix.raw,
+                renormalized: on,
+            },
+            memory: memory_table()
+                .iter()
+                .map(|m| ProsConsMemory {
+                    name: m.name.to_string(),
+                    types: m.types.to_string(),
+                    floats: m.floats as f64,
+                    bytes_f32: m.bytes_f32 as f64,
+                    bytes_f64: m.bytes_f64 as f64,
+                })
+                .collect(),
+        }
+    }
+
+    fn frame(&self, view: &crate::picture::Viewport) -> MathResult<Vec<Drawn>> {
+        Ok(ProsConsScene::frame(
+            self,
+            view.width,
+            view.height,
+            view.emphasis,
+        ))
+    }
+
+    /// The picture fits the emphasis to its layout ([`layout_emphasis`]): text and lines are
+    /// drawn with the same value.
+    fn painted(&self, view: &crate::picture::Viewport) -> crate::picture::Viewport {
+        crate::picture::Viewport {
+            emphasis: layout_emphasis(view.width, view.height, view.emphasis),
+            ..*view
+        }
+    }
+
+    fn camera_mut(&mut self) -> Option<&mut Camera> {
+        Some(&mut self.camera)
     }
 }
