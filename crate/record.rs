@@ -242,6 +242,23 @@ pub const fn join<const N: usize>(parts: &[&str]) -> [u8; N] {
     out
 }
 
+/// `"\""` if `name` is not a plain TypeScript identifier (a link name such as `step-angle`), so
+/// the declaration quotes it (`"step-angle": number`); else `""`.
+pub const fn key_quote(name: &str) -> &'static str {
+    let bytes = name.as_bytes();
+    let mut i = 0;
+    while i < bytes.len() {
+        let b = bytes[i];
+        let plain =
+            b.is_ascii_alphabetic() || b == b'_' || b == b'$' || (i > 0 && b.is_ascii_digit());
+        if !plain {
+            return "\"";
+        }
+        i += 1;
+    }
+    ""
+}
+
 /// UTF-8 bytes made by [`join`] from `&str`s as a `&str` (always valid; checked at compile time).
 pub const fn utf8(bytes: &'static [u8]) -> &'static str {
     match core::str::from_utf8(bytes) {
@@ -333,7 +350,8 @@ macro_rules! record {
             const DECLARATION: &'static str = {
                 const PARTS: &[&str] = &[
                     "export interface ", stringify!($name), " {",
-                    $( " ", $js, ": ", <$fty as $crate::record::Field>::TS, ";", )*
+                    $( " ", $crate::record::key_quote($js), $js, $crate::record::key_quote($js),
+                       ": ", <$fty as $crate::record::Field>::TS, ";", )*
                     " }",
                 ];
                 const BYTES: [u8; $crate::record::joined_len(PARTS)] = $crate::record::join(PARTS);

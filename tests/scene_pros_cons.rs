@@ -825,7 +825,7 @@ mod contract {
             declared_fields::<ProsConsState>(),
             [
                 "steps: string",
-                "step-angle: number",
+                "\"step-angle\": number",
                 "axis: [number, number, number]",
                 "renormalize: boolean",
                 "interval: string",

@@ -138,7 +138,7 @@ function mountScene(spec, root, settings) {
         const refused = apply(typeof patch === 'function' ? patch(kit) : patch);
         showMessage(refused.map((r) => `${r.name}: ${r.message}`).join('; '));
         refresh();
-      }),
+      }, { dataset: { preset: label } }), // data-preset: how tests and tours find a preset
     );
   }
 
