@@ -1,4 +1,4 @@
-// End-to-end test of scene 7, pros and cons: the memory table reads the real types' sizes, the
+// End-to-end test of the pros-and-cons scene (#pros-cons): the memory table reads the real types' sizes, the
 // drift readouts follow an independent f32 simulation and drop when renormalizing is switched
 // on, the presets and a typed quaternion decode to the hand-derived axis and angle, bad input
 // gets a message beside its field while the scene keeps its last good state, and the canvas
@@ -54,7 +54,7 @@ function f32NormDrift(steps, angle, axis) {
   return Math.abs(Math.hypot(...q) - 1);
 }
 
-describe('scene 7: pros and cons', () => {
+describe('pros and cons', () => {
   test('loads with no problems, and the memory table reads 4 vs 9 vs 16 floats', async () => {
     const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#pros-cons`);
     try {
