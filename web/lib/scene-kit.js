@@ -149,7 +149,8 @@ function mountScene(spec, root, settings) {
           showMessage(refused.map((r) => `${r.name}: ${r.message}`).join('; '));
           refresh();
         },
-        attrs,
+        // data-preset: how tests and tours find a preset (its label unless given).
+        attrs ?? { dataset: { preset: label } },
       ),
     );
   }
