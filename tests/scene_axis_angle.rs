@@ -1,6 +1,8 @@
-//! Scene 3, axis-angle rotation: the lecture's claims about `q = (cos(theta/2), v sin(theta/2))`
+//! Axis-angle rotation (`axis-angle`): the lecture's claims about `q = (cos(theta/2), v sin(theta/2))`
 //! checked on the scene's state (natively and in Chromium), its picture as geometry, the sphere
-//! gizmo's screen-to-sphere mapping, and in Chromium the real pixels of `AxisAngleScene`.
+//! gizmo's screen-to-sphere mapping, the scene contract (state as given, refusals by name,
+//! named readouts), and in Chromium the real pixels of `AxisAngleScene`, driven through plain
+//! JS objects.
 //!
 //! Expected values are derived by hand in the comments, or taken from glam as an independent
 //! oracle (`DQuat::from_axis_angle`, `DMat4::from_axis_angle`, which the core does not call).
@@ -9,6 +11,7 @@ mod common;
 
 use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI, TAU};
 
+use common::contract::*;
 use common::*;
 use glam::{DMat4, DQuat, DVec3};
 use quaternion_playground::matrix::from_rows;
@@ -16,6 +19,7 @@ use quaternion_playground::picture::{Drawn, Shape};
 use quaternion_playground::quaternion::{neg, quaternion};
 use quaternion_playground::scene::Camera;
 use quaternion_playground::scenes::axis_angle::*;
+use quaternion_playground::scenes::Scene;
 use quaternion_playground::MathError;
 use wasm_bindgen_test::*;
 
@@ -24,8 +28,8 @@ wasm_bindgen_test_configure!(run_in_browser);
 const W: f64 = 640.0;
 const H: f64 = 480.0;
 
-fn scene(axis: DVec3, angle: f64) -> AxisAngle {
-    let mut s = AxisAngle::default();
+fn scene(axis: DVec3, angle: f64) -> AxisAngleScene {
+    let mut s = AxisAngleScene::default();
     s.set_axis(axis).expect("a nonzero axis");
     s.set_angle(angle).expect("a finite angle");
     s
@@ -123,7 +127,7 @@ fn theta_plus_two_pi_gives_minus_q_and_the_same_rotation() {
 #[wasm_bindgen_test(unsupported = test)]
 fn the_axis_angle_matrix_equals_r_q_and_glam_for_many_axes_and_angles() {
     let mut rng = Rng::new(3);
-    let mut s = AxisAngle::default();
+    let mut s = AxisAngleScene::default();
     let mut largest = 0.0_f64;
     for _ in 0..SWEEP {
         let axis = rng.vector();
@@ -150,7 +154,7 @@ fn the_axis_angle_matrix_equals_r_q_and_glam_for_many_axes_and_angles() {
 #[wasm_bindgen_test(unsupported = test)]
 fn the_image_q_p_q_inverse_matches_glam_for_many_points() {
     let mut rng = Rng::new(11);
-    let mut s = AxisAngle::default();
+    let mut s = AxisAngleScene::default();
     for _ in 0..SWEEP {
         let (axis, angle, p) = (rng.direction(), rng.range(0.0, 4.0 * PI), rng.vector());
         s.set_axis(axis).expect("nonzero");
@@ -196,7 +200,7 @@ fn the_zero_axis_and_non_numbers_are_refused_and_the_last_good_state_stays() {
         Err(MathError::NotFinite { .. })
     ));
     assert!(s.advance(f64::NAN).is_err());
-    assert!(s.orbit(f64::NAN, 0.0).is_err());
+    assert!(s.camera.orbit(f64::NAN, 0.0).is_err());
     assert!(s.set_speed(f64::INFINITY).is_err());
     assert!(s.point_axis_at(f64::NAN, 0.0, W, H).is_err());
     assert_eq!(s, before, "every refused input leaves the scene as it was");
@@ -206,7 +210,7 @@ fn the_zero_axis_and_non_numbers_are_refused_and_the_last_good_state_stays() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_angle_is_kept_in_0_to_4_pi_where_q_repeats() {
-    let mut s = AxisAngle::default();
+    let mut s = AxisAngleScene::default();
     s.set_angle(4.0 * PI + 0.5).expect("finite");
     assert_close("4 pi + 0.5 wraps to 0.5", s.angle(), 0.5, 1e-14);
     // -pi/2 wraps to 7 pi/2, and q(7 pi/2) = (cos(7 pi/4), v sin(7 pi/4)) = q(-pi/2).
@@ -229,7 +233,7 @@ fn the_angle_is_kept_in_0_to_4_pi_where_q_repeats() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn play_advances_the_angle_by_speed_times_dt() {
-    let mut s = AxisAngle::default();
+    let mut s = AxisAngleScene::default();
     s.set_speed(0.5).expect("finite");
     s.advance(2.0).expect("finite");
     assert_close("0.5 rad/s for 2 s", s.angle(), 1.0, 1e-15);
@@ -253,14 +257,149 @@ fn the_axis_and_angle_read_back_from_q_flip_the_axis_past_a_half_turn() {
 }
 
 #[wasm_bindgen_test(unsupported = test)]
-fn reset_puts_the_angle_to_0_and_the_camera_back_and_keeps_the_axis() {
+fn reset_to_the_defaults_puts_the_angle_to_0_and_the_camera_back() {
     let mut s = scene(DVec3::Y, 2.0);
-    s.orbit(1.0, 2.0).expect("finite");
+    s.camera.orbit(1.0, 2.0).expect("finite");
     assert_close("pitch is clamped", s.camera.pitch, 1.5, 0.0);
-    s.reset();
+    assert!(s.set_state(AxisAngleScene::defaults().into()).is_empty());
     assert_eq!(s.angle(), 0.0);
     assert_eq!(s.camera, Camera::default());
-    assert_vec3("axis kept", s.axis(), DVec3::Y, 0.0);
+    assert_vec3(
+        "the default axis",
+        s.axis(),
+        DVec3::new(1.0, 1.0, 0.0).normalize(),
+        0.0,
+    );
+}
+
+/// Every field changed from the defaults; the axis unnormalized and the angle past two turns
+/// (so past the `4 pi` the scene reads it modulo), as a student would type them.
+fn given() -> AxisAngleState {
+    AxisAngleState {
+        axis: [0.0, -3.0, 4.0],
+        angle: 15.0,
+        point: [0.5, 2.0, -1.0],
+        camera: [1.25, -0.5],
+        play: false,
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_state_comes_back_exactly_as_given() {
+    contract_holds::<AxisAngleScene>(given());
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_defaults_are_angle_0_about_1_1_0_with_p_on_x_playing() {
+    let d = AxisAngleScene::defaults();
+    assert_eq!(d.axis, [1.0, 1.0, 0.0], "the axis as a link writes it");
+    assert_eq!(d.angle, 0.0);
+    assert_eq!(d.point, [1.0, 0.0, 0.0]);
+    assert_eq!(d.camera, Camera::default().orbit_angles());
+    assert!(d.play);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn a_zero_axis_or_a_non_number_is_refused_by_name_and_the_value_stays() {
+    let mut s = AxisAngleScene::default();
+    let zero = AxisAnglePatch {
+        axis: Some([0.0, 0.0, 0.0]),
+        ..Default::default()
+    };
+    refuses(&mut s, zero, "axis", "no direction");
+    let nan_axis = AxisAnglePatch {
+        axis: Some([f64::NAN, 1.0, 0.0]),
+        ..Default::default()
+    };
+    refuses(&mut s, nan_axis, "axis", "finite");
+    let angle = AxisAnglePatch {
+        angle: Some(f64::INFINITY),
+        ..Default::default()
+    };
+    refuses(&mut s, angle, "angle", "finite");
+    let point = AxisAnglePatch {
+        point: Some([0.0, f64::NEG_INFINITY, 0.0]),
+        ..Default::default()
+    };
+    refuses(&mut s, point, "point", "finite");
+    let camera = AxisAnglePatch {
+        camera: Some([f64::NAN, 0.0]),
+        ..Default::default()
+    };
+    refuses(&mut s, camera, "camera", "finite");
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn one_bad_field_does_not_stop_the_others() {
+    let mut s = AxisAngleScene::default();
+    let refused = s.set_state(AxisAnglePatch {
+        axis: Some([0.0, 0.0, 0.0]),
+        angle: Some(2.5),
+        ..Default::default()
+    });
+    assert_eq!(refused.len(), 1);
+    assert_eq!(s.state().angle, 2.5);
+    assert_eq!(s.state().axis, AxisAngleScene::defaults().axis);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_readouts_of_450_degrees_about_0_0_2_are_the_negated_quarter_turn_about_z() {
+    // Given axis (0, 0, 2), angle 5 pi/2 (450 degrees), p = (1, 0, 0).
+    // v = (0, 0, 2) / 2 = (0, 0, 1). theta mod 4 pi = 5 pi/2 (below 4 pi: kept), on the second
+    // turn (>= 2 pi); theta mod 2 pi = pi/2.
+    // q = (cos(5 pi/4), v sin(5 pi/4)) = (-1/sqrt 2, 0, 0, -1/sqrt 2) = -q(pi/2), and the
+    // opposite q(theta + 2 pi) = (cos(9 pi/4), v sin(9 pi/4)) = (1/sqrt 2, 0, 0, 1/sqrt 2).
+    // The rotation is 90 degrees about z: x goes to y, so q p q^-1 = (0, 1, 0).
+    // Read back from q: to_axis_angle takes the sign with w >= 0, -q = (1/sqrt 2, 0, 0, 1/sqrt 2),
+    // so theta = 2 atan2(1/sqrt 2, 1/sqrt 2) = pi/2 about (0, 0, 1): the quarter turn about z.
+    // M(v, theta) with (x, y, z) = (0, 0, 1), c = cos(5 pi/2) = 0, s = sin(5 pi/2) = 1:
+    // rows (0, -1, 0), (1, 0, 0), (0, 0, 1).
+    let mut s = AxisAngleScene::default();
+    let refused = s.set_state(AxisAnglePatch {
+        axis: Some([0.0, 0.0, 2.0]),
+        angle: Some(2.5 * PI),
+        point: Some([1.0, 0.0, 0.0]),
+        ..Default::default()
+    });
+    assert!(refused.is_empty());
+    assert_eq!(s.state().angle, 2.5 * PI, "the angle as given");
+    assert_eq!(s.state().axis, [0.0, 0.0, 2.0], "the axis as given");
+    let r = s.readouts();
+    let h = FRAC_1_SQRT_2;
+    assert_close("theta", r.angle, 2.5 * PI, 0.0);
+    assert_close("turn angle", r.turn_angle, FRAC_PI_2, 1e-15);
+    assert!(r.second_turn);
+    assert_all_close("v", &r.axis, &[0.0, 0.0, 1.0], 0.0);
+    assert_all_close("q", &r.q, &[-h, 0.0, 0.0, -h], 1e-15);
+    assert_all_close("-q", &r.opposite, &[h, 0.0, 0.0, h], 1e-15);
+    assert_all_close("p", &r.point, &[1.0, 0.0, 0.0], 0.0);
+    assert_all_close("q p q^-1", &r.image, &[0.0, 1.0, 0.0], 1e-15);
+    let m = [
+        0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    ];
+    assert_all_close("M(v, theta)", &r.axis_angle_matrix, &m, 1e-15);
+    assert_all_close("R_q", &r.rotation_matrix, &m, 1e-15);
+    assert!(r.largest_difference <= 4e-16, "{:e}", r.largest_difference);
+    assert_all_close("axis back", &r.back_axis, &[0.0, 0.0, 1.0], 1e-15);
+    assert_close("angle back", r.back_angle, FRAC_PI_2, 1e-15);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_records_declare_their_link_names_and_typescript_types() {
+    let fields = declared_fields::<AxisAngleState>();
+    assert_eq!(
+        fields,
+        [
+            "axis: [number, number, number]",
+            "angle: number",
+            "point: [number, number, number]",
+            "camera: [number, number]",
+            "play: boolean"
+        ]
+    );
+    let readouts = declared_fields::<AxisAngleReadouts>();
+    assert!(readouts.contains(&"secondTurn: boolean".to_string()));
+    assert!(readouts.contains(&"q: [number, number, number, number]".to_string()));
 }
 
 /// The camera's direction (from the origin to the eye), right and up, by hand: the view is
@@ -280,7 +419,7 @@ fn camera_frame(c: &Camera) -> [DVec3; 3] {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_gizmo_centre_points_the_axis_at_the_camera_and_its_rim_along_the_screen() {
-    let mut s = AxisAngle::default();
+    let mut s = AxisAngleScene::default();
     let [eye, right, up] = camera_frame(&s.camera);
     let g = gizmo(W, H);
     let [cx, cy] = g.center;
@@ -302,7 +441,7 @@ fn the_gizmo_centre_points_the_axis_at_the_camera_and_its_rim_along_the_screen()
 
 #[wasm_bindgen_test(unsupported = test)]
 fn off_the_gizmo_a_press_does_not_move_the_axis() {
-    let mut s = AxisAngle::default();
+    let mut s = AxisAngleScene::default();
     let before = s.axis();
     assert!(!s.point_axis_at(W / 2.0, H / 2.0, W, H).expect("finite"));
     assert!(!s.point_axis_at(0.0, 0.0, W, H).expect("finite"));
@@ -381,7 +520,7 @@ fn the_picture_shows_p_and_its_image_labelled_and_the_arc_from_p_to_the_image() 
 
 #[wasm_bindgen_test(unsupported = test)]
 fn at_angle_0_there_is_no_arc_and_p_rings_its_image() {
-    let s = AxisAngle::default();
+    let s = AxisAngleScene::default();
     let drawn = s.frame(W, H, 1.0).expect("a good viewport");
     let arc = drawn.iter().any(|d| {
         matches!((&d.shape, d.paint.stroke), (Shape::Polyline { .. }, Some((c, _, w))) if c == IMAGE_COLOR && w == 3.0)
@@ -438,8 +577,30 @@ fn the_gizmo_is_drawn_in_front_of_the_scene_with_the_axis_handle_where_the_axis_
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
+    use js_sys::{Array, Object, Reflect};
     use quaternion_playground::bindings::AxisAngleScene;
+    use wasm_bindgen::{JsCast, JsValue};
     use web_sys::CanvasRenderingContext2d;
+
+    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
+        let o = Object::new();
+        for (k, v) in pairs {
+            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
+        }
+        o.into()
+    }
+
+    fn numbers(values: &[f64]) -> JsValue {
+        values
+            .iter()
+            .map(|v| JsValue::from_f64(*v))
+            .collect::<Array>()
+            .into()
+    }
+
+    fn get(o: &JsValue, k: &str) -> JsValue {
+        Reflect::get(o, &JsValue::from_str(k)).expect("get")
+    }
 
     const CW: f64 = 320.0;
     const CH: f64 = 240.0;
@@ -472,8 +633,15 @@ mod in_the_browser {
         let ctx = canvas();
         let mut scene = AxisAngleScene::new(ctx.clone(), CW, CH, 1.0).expect("a good size");
         // 270deg about y takes p = (1, 0, 0) to (0, 0, 1): both in front of the cube.
-        scene.set_axis(0.0, 1.0, 0.0).expect("nonzero");
-        scene.set_angle(1.5 * PI).expect("finite");
+        let patch = object(&[
+            ("axis", numbers(&[0.0, 1.0, 0.0])),
+            ("angle", JsValue::from_f64(1.5 * PI)),
+        ]);
+        let refused: Array = scene
+            .set_state(patch.unchecked_ref())
+            .expect("an object")
+            .unchecked_into();
+        assert_eq!(refused.length(), 0);
         scene.draw().expect("drawing works");
         let camera = Camera::default();
         let on_screen = |p: DVec3| {
@@ -500,12 +668,47 @@ mod in_the_browser {
         assert!(scene
             .point_axis_at(g.center[0], g.center[1])
             .expect("finite"));
-        let axis: Vec<f64> = scene
-            .axis()
+        let state: JsValue = scene.state().into();
+        let axis: Vec<f64> = Array::from(&get(&state, "axis"))
             .iter()
             .map(|v| v.as_f64().expect("a number"))
             .collect();
         let eye = camera_frame(&camera)[0];
         assert_all_close("axis after the press", &axis, &eye.to_array(), 1e-14);
+    }
+
+    #[wasm_bindgen_test]
+    fn the_class_takes_and_gives_plain_objects_with_the_link_names() {
+        let mut scene = AxisAngleScene::new(canvas(), CW, CH, 1.0).expect("a good size");
+        let patch = object(&[
+            ("axis", numbers(&[0.0, 0.0, 2.0])),
+            ("angle", JsValue::from_f64(2.5 * PI)),
+            ("point", JsValue::from_str("abc")),
+        ]);
+        let refused: Array = scene
+            .set_state(patch.unchecked_ref())
+            .expect("an object")
+            .unchecked_into();
+        assert_eq!(refused.length(), 1, "the point is not a list");
+        assert_eq!(
+            get(&refused.get(0), "name").as_string().as_deref(),
+            Some("point")
+        );
+        let state: JsValue = scene.state().into();
+        let axis = Array::from(&get(&state, "axis"));
+        assert_eq!(axis.get(2).as_f64(), Some(2.0), "the axis as given");
+        assert_eq!(get(&state, "angle").as_f64(), Some(2.5 * PI), "not wrapped");
+        let r: JsValue = scene.readouts().into();
+        assert_eq!(get(&r, "secondTurn").as_bool(), Some(true));
+        let q = Array::from(&get(&r, "q"));
+        assert_close(
+            "q w",
+            q.get(0).as_f64().expect("a number"),
+            -FRAC_1_SQRT_2,
+            1e-15,
+        );
+        assert!(scene
+            .set_state(JsValue::from_f64(3.0).unchecked_ref())
+            .is_err());
     }
 }

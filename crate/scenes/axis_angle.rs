@@ -1,4 +1,4 @@
-//! Scene 3, axis-angle rotation, as pure math: a rotation by the angle theta about the unit axis
+//! Axis-angle rotation (`axis-angle`) as pure math: a rotation by the angle theta about the unit axis
 //! `v` is the unit quaternion `q = (cos(theta/2), v sin(theta/2))`; it turns the cube with its
 //! labelled body axes, and takes a point `p` to its image `q p q^-1`, which sweeps an arc about
 //! the axis as theta grows from 0. The lecture's axis-angle matrix and `R_q` are computed side
@@ -8,7 +8,8 @@
 //! Conventions: radians; right-handed (a positive angle turns counter-clockwise when the axis
 //! points at the viewer); column vectors `p' = M p`; components (w, x, y, z). Screen
 //! coordinates are CSS pixels with y down. Bad input is refused with a [`MathError`] and the
-//! last good state stays.
+//! last good state stays. The state is kept as given ([`AxisAngleState`]: the axis as typed, the
+//! angle unwrapped); the unit axis and the angle in `[0, 4 pi)` are derived when read.
 
 use std::f64::consts::TAU;
 
@@ -16,8 +17,12 @@ use glam::{DMat4, DQuat, DVec3};
 
 use crate::error::{finite, MathResult};
 use crate::matrix::to_row_major;
+use crate::picture::Viewport;
 use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape, BACKGROUND};
-use crate::quaternion::{conjugate, from_vector, hamilton_product, inverse, vector_part};
+use crate::quaternion::{
+    components, conjugate, from_vector, hamilton_product, inverse, vector_part,
+};
+use crate::record::Refusal;
 use crate::rotation::{
     axis_direction, rotation_axis, rotation_axis_matrix, rotation_quaternion, to_axis_angle,
 };
@@ -26,7 +31,7 @@ use crate::scene::{
 };
 
 /// The period of `q(theta)`: `q(theta + 2 pi) = -q(theta)`, so the quaternion only repeats after
-/// two full turns, `4 pi`. The scene keeps its angle in `[0, 4 pi)`.
+/// two full turns, `4 pi`. The scene reads its angle in `[0, 4 pi)`.
 pub const QUATERNION_PERIOD: f64 = 2.0 * TAU;
 
 /// The colour of the point `p` (magenta), labelled "p".
@@ -111,39 +116,51 @@ impl Gizmo {
     }
 }
 
-/// The state of the axis-angle scene: the unit axis `v`, the angle theta, the point `p`, the
-/// camera and the angular speed of Play.
+/// The state of the axis-angle scene: the axis `v` as given (and its unit direction), the
+/// angle theta as given, the point `p`, the camera, the angular speed of Play and whether it
+/// plays.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AxisAngle {
+pub struct AxisAngleScene {
+    axis_given: DVec3,
     axis: DVec3,
     angle: f64,
     point: DVec3,
     speed: f64,
+    play: bool,
     /// The orbiting camera of the 3D view (and of the gizmo).
     pub camera: Camera,
 }
 
-impl Default for AxisAngle {
-    /// Axis `(1, 1, 0) / sqrt 2`, angle 0, point `(1, 0, 0)`, speed 0.8 rad/s, default camera.
-    fn default() -> AxisAngle {
-        AxisAngle {
+impl Default for AxisAngleScene {
+    /// Axis `(1, 1, 0)` (unit `(1, 1, 0) / sqrt 2`), angle 0, point `(1, 0, 0)`, speed
+    /// 0.8 rad/s, playing, default camera.
+    fn default() -> AxisAngleScene {
+        AxisAngleScene {
+            axis_given: DVec3::new(1.0, 1.0, 0.0),
             axis: DVec3::new(1.0, 1.0, 0.0) / 2.0_f64.sqrt(),
             angle: 0.0,
             point: DVec3::X,
             speed: 0.8,
+            play: true,
             camera: Camera::default(),
         }
     }
 }
 
-impl AxisAngle {
-    /// Sets the rotation axis; any nonzero length works (it is normalized, `v / |v|`).
+impl AxisAngleScene {
+    /// Sets the rotation axis; any nonzero length works (kept as given, used as `v / |v|`).
     ///
     /// Singular input: the zero axis gives [`MathError::ZeroAxis`], NaN or infinity
     /// [`MathError::NotFinite`]; the last good axis stays.
     pub fn set_axis(&mut self, axis: DVec3) -> MathResult<()> {
         self.axis = axis_direction(axis)?;
+        self.axis_given = axis;
         Ok(())
+    }
+
+    /// The axis as given (any nonzero length).
+    pub fn axis_given(&self) -> DVec3 {
+        self.axis_given
     }
 
     /// The unit rotation axis `v`.
@@ -151,30 +168,35 @@ impl AxisAngle {
         self.axis
     }
 
-    /// Sets the angle theta in radians, kept in `[0, 4 pi)` (see [`QUATERNION_PERIOD`]): so
-    /// `theta + 2 pi` stays distinct from theta and gives `-q`.
+    /// Sets the angle theta in radians, kept as given; it is read in `[0, 4 pi)` (see
+    /// [`QUATERNION_PERIOD`]): so `theta + 2 pi` stays distinct from theta and gives `-q`.
     ///
     /// Errors: NaN or infinity gives [`MathError::NotFinite`]; the last good angle stays.
     pub fn set_angle(&mut self, radians: f64) -> MathResult<()> {
-        let wrapped = finite("the angle", radians)?.rem_euclid(QUATERNION_PERIOD);
-        // rem_euclid can round up to the period itself for tiny negative angles.
-        self.angle = if wrapped >= QUATERNION_PERIOD {
-            0.0
-        } else {
-            wrapped
-        };
+        self.angle = finite("the angle", radians)?;
         Ok(())
     }
 
-    /// The angle theta in radians, in `[0, 4 pi)`.
-    pub fn angle(&self) -> f64 {
+    /// The angle as given, radians (not wrapped).
+    pub fn angle_given(&self) -> f64 {
         self.angle
+    }
+
+    /// The angle theta in radians, in `[0, 4 pi)`: the angle as given modulo `4 pi`.
+    pub fn angle(&self) -> f64 {
+        let wrapped = self.angle.rem_euclid(QUATERNION_PERIOD);
+        // rem_euclid can round up to the period itself for tiny negative angles.
+        if wrapped >= QUATERNION_PERIOD {
+            0.0
+        } else {
+            wrapped
+        }
     }
 
     /// The angle within the current turn, `theta mod 2 pi`, in `[0, 2 pi)`: the same rotation
     /// as theta, and the span of the arc the image has swept.
     pub fn turn_angle(&self) -> f64 {
-        let t = self.angle.rem_euclid(TAU);
+        let t = self.angle().rem_euclid(TAU);
         if t >= TAU {
             0.0
         } else {
@@ -184,7 +206,7 @@ impl AxisAngle {
 
     /// `true` on the second turn, `2 pi <= theta < 4 pi`, where `q(theta) = -q(theta - 2 pi)`.
     pub fn second_turn(&self) -> bool {
-        self.angle >= TAU
+        self.angle() >= TAU
     }
 
     /// Sets the point `p` that is rotated (any finite vector; `0` stays at the origin).
@@ -221,40 +243,30 @@ impl AxisAngle {
     /// Errors: a non-finite `dt` gives [`MathError::NotFinite`]; nothing changes.
     pub fn advance(&mut self, dt: f64) -> MathResult<()> {
         finite("the time step", dt)?;
-        self.set_angle(self.angle + self.speed * dt)
-    }
-
-    /// Orbits the camera by `d_yaw` and `d_pitch` radians (yaw wraps, pitch stays in +-1.5).
-    ///
-    /// Errors: NaN or infinity gives [`MathError::NotFinite`]; the camera stays.
-    pub fn orbit(&mut self, d_yaw: f64, d_pitch: f64) -> MathResult<()> {
-        finite("the orbit yaw", d_yaw)?;
-        finite("the orbit pitch", d_pitch)?;
-        self.camera.yaw = (self.camera.yaw + d_yaw).rem_euclid(TAU);
-        self.camera.pitch = (self.camera.pitch + d_pitch).clamp(-1.5, 1.5);
+        self.set_angle(self.angle() + self.speed * dt)?;
+        self.angle = self.angle();
         Ok(())
     }
 
-    /// Reset: angle 0 and the default camera; the axis and the point stay.
-    pub fn reset(&mut self) {
-        self.angle = 0.0;
-        self.camera = Camera::default();
+    /// Whether the angle plays.
+    pub fn playing(&self) -> bool {
+        self.play
     }
 
     /// The axis-angle quaternion `q = (cos(theta/2), v sin(theta/2))` (a unit quaternion).
     pub fn quaternion(&self) -> DQuat {
-        rotation_axis(self.axis, self.angle).unwrap_or(DQuat::IDENTITY)
+        rotation_axis(self.axis, self.angle()).unwrap_or(DQuat::IDENTITY)
     }
 
     /// The quaternion one full turn further, `q(theta + 2 pi) = (cos(theta/2 + pi),
     /// v sin(theta/2 + pi)) = -q`: the opposite quaternion, the same rotation.
     pub fn opposite(&self) -> DQuat {
-        rotation_axis(self.axis, self.angle + TAU).unwrap_or(DQuat::IDENTITY)
+        rotation_axis(self.axis, self.angle() + TAU).unwrap_or(DQuat::IDENTITY)
     }
 
     /// The image `q p q^-1` of the point `p` (the lecture's inverse `q^-1 = q* / |q|^2`).
     pub fn image(&self) -> DVec3 {
-        self.image_at(self.angle)
+        self.image_at(self.angle())
     }
 
     fn image_at(&self, angle: f64) -> DVec3 {
@@ -269,7 +281,7 @@ impl AxisAngle {
     /// The lecture's axis-angle matrix for the axis `v` and the angle theta (`c = cos theta`,
     /// `s = sin theta`), see [`rotation_axis_matrix`].
     pub fn axis_angle_matrix(&self) -> DMat4 {
-        rotation_axis_matrix(self.axis, self.angle).unwrap_or(DMat4::IDENTITY)
+        rotation_axis_matrix(self.axis, self.angle()).unwrap_or(DMat4::IDENTITY)
     }
 
     /// The quaternion rotation matrix `R_q` of `q`, see [`rotation_quaternion`].
@@ -589,6 +601,121 @@ impl AxisAngle {
             ));
         }
         out
+    }
+}
+
+crate::record! {
+    /// The axis-angle scene's state as given: the link's parameters (README, "Links").
+    pub struct AxisAngleState, patch AxisAnglePatch {
+        /// The rotation axis as typed, x, y, z (any nonzero length; used normalized).
+        axis: [f64; 3] => "axis",
+        /// The angle theta as given, radians (read modulo `4 pi`, the same quaternion).
+        angle: f64 => "angle",
+        /// The point `p` that is rotated.
+        point: [f64; 3] => "point",
+        /// The camera's yaw and pitch, radians.
+        camera: [f64; 2] => "camera",
+        /// Whether the angle plays.
+        play: bool => "play",
+    }
+}
+
+crate::record! {
+    /// Every number the axis-angle scene shows.
+    pub struct AxisAngleReadouts {
+        /// theta in `[0, 4 pi)`, radians.
+        angle: f64 => "angle",
+        /// theta mod `2 pi`, in `[0, 2 pi)`: the same rotation, and the span of the swept arc.
+        turn_angle: f64 => "turnAngle",
+        /// `2 pi <= theta < 4 pi`, where `q(theta) = -q(theta - 2 pi)`.
+        second_turn: bool => "secondTurn",
+        /// The unit axis `v`.
+        axis: [f64; 3] => "axis",
+        /// `q = (cos(theta/2), v sin(theta/2))`, `[w, x, y, z]`.
+        q: [f64; 4] => "q",
+        /// `q(theta + 2 pi) = -q`, `[w, x, y, z]`.
+        opposite: [f64; 4] => "opposite",
+        /// The point `p`.
+        point: [f64; 3] => "point",
+        /// Its image `q p q^-1`.
+        image: [f64; 3] => "image",
+        /// The lecture's axis-angle matrix `M(v, theta)`, 16 numbers row by row.
+        axis_angle_matrix: [f64; 16] => "axisAngleMatrix",
+        /// The quaternion rotation matrix `R_q`, 16 numbers row by row.
+        rotation_matrix: [f64; 16] => "rotationMatrix",
+        /// The largest entry of `|M - R_q|` (about 1e-16).
+        largest_difference: f64 => "largestDifference",
+        /// The axis read back from `q` (flipped past a half turn).
+        back_axis: [f64; 3] => "backAxis",
+        /// The angle read back from `q`, in `[0, pi]`.
+        back_angle: f64 => "backAngle",
+    }
+}
+
+impl crate::scenes::Scene for AxisAngleScene {
+    type State = AxisAngleState;
+    type Patch = AxisAnglePatch;
+    type Readouts = AxisAngleReadouts;
+
+    fn state(&self) -> AxisAngleState {
+        AxisAngleState {
+            axis: self.axis_given.to_array(),
+            angle: self.angle,
+            point: self.point.to_array(),
+            camera: self.camera.orbit_angles(),
+            play: self.play,
+        }
+    }
+
+    fn set_state(&mut self, p: AxisAnglePatch) -> Vec<Refusal> {
+        let mut r = crate::scenes::Refusals::default();
+        if let Some(v) = p.axis {
+            r.check("axis", self.set_axis(DVec3::from_array(v)));
+        }
+        if let Some(a) = p.angle {
+            r.check("angle", self.set_angle(a));
+        }
+        if let Some(v) = p.point {
+            r.check("point", self.set_point(DVec3::from_array(v)));
+        }
+        if let Some([yaw, pitch]) = p.camera {
+            r.check("camera", self.camera.set_orbit(yaw, pitch));
+        }
+        if let Some(play) = p.play {
+            self.play = play;
+        }
+        r.into_vec()
+    }
+
+    fn readouts(&self) -> AxisAngleReadouts {
+        let (back_axis, back_angle) = self.axis_angle_back();
+        AxisAngleReadouts {
+            angle: self.angle(),
+            turn_angle: self.turn_angle(),
+            second_turn: self.second_turn(),
+            axis: self.axis.to_array(),
+            q: components(self.quaternion()),
+            opposite: components(self.opposite()),
+            point: self.point.to_array(),
+            image: self.image().to_array(),
+            axis_angle_matrix: to_row_major(self.axis_angle_matrix()),
+            rotation_matrix: to_row_major(self.rotation_quaternion_matrix()),
+            largest_difference: self.largest_difference(),
+            back_axis: back_axis.to_array(),
+            back_angle,
+        }
+    }
+
+    fn advance(&mut self, dt: f64) -> MathResult<()> {
+        AxisAngleScene::advance(self, dt)
+    }
+
+    fn frame(&self, view: &Viewport) -> MathResult<Vec<Drawn>> {
+        AxisAngleScene::frame(self, view.width, view.height, view.emphasis)
+    }
+
+    fn camera_mut(&mut self) -> Option<&mut Camera> {
+        Some(&mut self.camera)
     }
 }
 

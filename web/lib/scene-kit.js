@@ -73,9 +73,16 @@ export const control = {
   select: (name, opts) => ({ type: 'select', name, ...opts }),
   /**
    * Number fields for a numbers parameter: `parts: [['x', 'axis x'], ..., ['angle', 'angle']]`
-   * (each field's name is `name-part`), `angles: [3]` the indices typed in the angle unit.
+   * (each field's name is `name-part`), `angles: [3]` the indices typed in the angle unit,
+   * `digits` the decimals shown (12 unless given), `prefix` the fields' name before `-part`
+   * (the parameter's name unless given).
    */
   numbers: (name, opts) => ({ type: 'numbers', name, ...opts }),
+  /**
+   * A number field for a number parameter: `angle: true` typed in the angle unit, `digits` the
+   * decimals shown (4 unless given), `pause: true` pauses Play when typed in.
+   */
+  number: (name, opts) => ({ type: 'number', name, ...opts }),
   /** Anything else: `build(kit)` returns `{ element, show(state, readouts) }`. */
   custom: (build) => ({ type: 'custom', build }),
 };
@@ -119,26 +126,32 @@ function mountScene(spec, root, settings) {
   }
 
   const kit = { scene, settings, f, ui, change, apply, showMessage, refresh: () => refresh(), get loop() { return loop; } };
-  const controls = (spec.controls ?? []).map((c) => buildControl(c, kit));
+  // `before: true` on a declared control puts it above the Play and Reset buttons.
+  const controls = (spec.controls ?? []).map((c) => ({ ...buildControl(c, kit), before: c.before }));
   const extra = spec.setup?.(kit) ?? {};
 
-  const play = hasPlay ? button('Pause', () => loop.toggle(), { class: 'primary', 'aria-pressed': 'false' }) : null;
+  const play = hasPlay ? button('Pause', () => loop.toggle(), { class: 'primary', 'aria-pressed': 'false', 'data-action': 'play' }) : null;
   const reset = button('Reset', () => {
     loop.pause();
     apply(SceneClass.defaults());
     if (hasPlay) apply({ play: false });
     showMessage('');
     refresh();
-  });
+  }, { 'data-action': 'reset' });
   ui.controls.append(...controls.filter((c) => c.before).map((c) => c.element), el('div', { class: 'buttons' }, play, reset), ...controls.filter((c) => !c.before).map((c) => c.element));
-  for (const [label, patch] of spec.presets ?? []) {
+  // A preset is [label, patch] or [label, patch, name] (the name: its button's data-preset).
+  for (const [label, patch, name] of spec.presets ?? []) {
     ui.presets.append(
-      button(label, () => {
-        loop.pause();
-        const refused = apply(typeof patch === 'function' ? patch(kit) : patch);
-        showMessage(refused.map((r) => `${r.name}: ${r.message}`).join('; '));
-        refresh();
-      }),
+      button(
+        label,
+        () => {
+          loop.pause();
+          const refused = apply(typeof patch === 'function' ? patch(kit) : patch);
+          showMessage(refused.map((r) => `${r.name}: ${r.message}`).join('; '));
+          refresh();
+        },
+        name ? { 'data-preset': name } : {},
+      ),
     );
   }
 
@@ -196,18 +209,27 @@ function mountScene(spec, root, settings) {
     }
   }
 
-  const move = (dx, dy) => (spec.drag ? spec.drag(kit, dx, dy) : scene.orbit(-dx * ORBIT_PER_PIXEL, dy * ORBIT_PER_PIXEL));
-  const moved = (dx, dy) => {
+  // `drag(kit, dx, dy, event)` (the event is undefined for arrow keys); `dragStart(kit, event)`
+  // on a press, returning 'state' when it changed the state.
+  const move = (dx, dy, e) => (spec.drag ? spec.drag(kit, dx, dy, e) : scene.orbit(-dx * ORBIT_PER_PIXEL, dy * ORBIT_PER_PIXEL));
+  const moved = (dx, dy, e) => {
     try {
       // A drag that changes the state (not only the camera) refreshes the readouts too.
-      if (move(dx, dy) === 'state') refresh();
+      if (move(dx, dy, e) === 'state') refresh();
       else if (!loop.playing) scene.draw();
     } catch (err) {
       showMessage(errorText(err));
     }
   };
   if (spec.drag !== false) {
-    cleanups.push(onDrag(ui.canvas, moved));
+    const pressed = (e) => {
+      try {
+        if (spec.dragStart?.(kit, e) === 'state') refresh();
+      } catch (err) {
+        showMessage(errorText(err));
+      }
+    };
+    cleanups.push(onDrag(ui.canvas, moved, { onStart: pressed }));
     const onKey = (e) => {
       const k = KEYS[e.key];
       if (!k) return;
@@ -228,6 +250,8 @@ function mountScene(spec, root, settings) {
   follow();
 
   return {
+    // What the scene's setup exposes to the shell and the tests (`setup` returning `expose`).
+    ...extra.expose,
     /** One update and draw, for measuring the frame time. */
     frame: () => scene.frame(1 / 60),
     /** The state for a link: the core's, as given. */
@@ -303,7 +327,7 @@ function buildControl(c, kit) {
     const fields = c.parts.map(([part, label], i) =>
       numberField({
         label,
-        name: `${c.name}-${part}`,
+        name: `${c.prefix ?? c.name}-${part}`,
         value: 0,
         unit: angles.has(i) ? settings.get().angleUnit : '',
         onValue: (v) => {
@@ -324,8 +348,26 @@ function buildControl(c, kit) {
             if (unitLabel) unitLabel.textContent = ` (${settings.get().angleUnit})`;
           }
           // The field being typed in keeps the text as typed.
-          if (!isFocused(field.input)) field.set(angles.has(i) ? f.toUnit(v) : v, 12);
+          if (!isFocused(field.input)) field.set(angles.has(i) ? f.toUnit(v) : v, c.digits ?? 12);
         });
+      },
+    };
+  }
+  if (c.type === 'number') {
+    const field = numberField({
+      label: c.label,
+      name: c.name,
+      value: 0,
+      unit: c.angle ? settings.get().angleUnit : '',
+      onValue: (v) => change({ [c.name]: c.angle ? f.fromUnit(v) : v }, { pause: c.pause }),
+    });
+    const unitLabel = field.element.querySelector('.unit');
+    return {
+      element: field.element,
+      show(state) {
+        if (c.angle && unitLabel) unitLabel.textContent = ` (${settings.get().angleUnit})`;
+        // The field being typed in keeps the text as typed.
+        if (!isFocused(field.input)) field.set(c.angle ? f.toUnit(state[c.name]) : state[c.name], c.digits ?? 4);
       },
     };
   }
