@@ -1,12 +1,14 @@
-//! Scene 4, conventions: column vectors (`v' = R_q v`, the lecture) and row vectors
+//! ConventionsScene (`conventions`): column vectors (`v' = R_q v`, the lecture) and row vectors
 //! (`v' = v R_q^T`, the course library) give the same point; (w, x, y, z) versus glam's
-//! (x, y, z, w); radians in the core; right-handedness in the picture. Natively, and in Chromium
-//! with the real pixels of the scene class.
+//! (x, y, z, w); radians in the core; right-handedness in the picture; the scene contract (state
+//! as given, refusals by name, named readouts). Natively, and in Chromium with the real pixels
+//! of the scene class, driven through plain JS objects.
 
 mod common;
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
+use common::contract::*;
 use common::*;
 use glam::{DMat4, DQuat, DVec3};
 use quaternion_playground::matrix::{from_rows, to_rows};
@@ -14,6 +16,7 @@ use quaternion_playground::picture::Shape;
 use quaternion_playground::quaternion::components;
 use quaternion_playground::scene::Camera;
 use quaternion_playground::scenes::conventions::*;
+use quaternion_playground::scenes::Scene;
 use quaternion_playground::MathError;
 use wasm_bindgen_test::*;
 
@@ -28,8 +31,8 @@ fn rows3(m: DMat4) -> Vec<f64> {
     (0..3).flat_map(|i| (0..3).map(move |j| r[i][j])).collect()
 }
 
-fn scene(axis: DVec3, angle: f64, v: DVec3) -> Conventions {
-    let mut s = Conventions::default();
+fn scene(axis: DVec3, angle: f64, v: DVec3) -> ConventionsScene {
+    let mut s = ConventionsScene::default();
     s.set_axis(axis).expect("a nonzero axis");
     s.set_angle(angle).expect("a finite angle");
     s.set_vector(v).expect("a finite vector");
@@ -146,7 +149,7 @@ fn a_row_vector_library_keeps_a_translation_in_the_last_row() {
 fn the_lecture_lists_w_first_and_glam_stores_it_last() {
     // The default rotation: 60 degrees about (1, 2, 2)/3, so cos 30 = sqrt(3)/2 and
     // sin 30 = 1/2: q = (sqrt(3)/2, 1/6, 1/3, 1/3) in the lecture's (w, x, y, z).
-    let q = Conventions::default().quaternion();
+    let q = ConventionsScene::default().quaternion();
     let w = 3.0_f64.sqrt() / 2.0;
     assert_all_close(
         "(w, x, y, z)",
@@ -270,7 +273,7 @@ fn the_default_camera_shows_x_right_y_up_and_z_towards_the_viewer() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_picture_is_sorted_far_to_near_and_labels_every_axis_and_vector() {
-    let drawn = Conventions::default().frame(W, H, 1.0);
+    let drawn = ConventionsScene::default().frame(W, H, 1.0);
     assert!(
         drawn.windows(2).all(|w| w[0].depth >= w[1].depth),
         "not sorted far to near"
@@ -333,7 +336,7 @@ fn a_long_vector_is_drawn_scaled_and_the_caption_says_so() {
     );
     assert_close(
         "a vector of length 1 is drawn as it is",
-        Conventions::default().drawn_scale(),
+        ConventionsScene::default().drawn_scale(),
         1.0,
         0.0,
     );
@@ -356,7 +359,7 @@ fn bad_input_keeps_the_last_good_state() {
     // Finite but so large that R_q v overflows to infinity.
     let huge = f64::MAX;
     assert!(s.set_vector(DVec3::new(huge, huge, huge)).is_err());
-    assert!(s.orbit(f64::NAN, 0.0).is_err());
+    assert!(s.camera.orbit(f64::NAN, 0.0).is_err());
     assert_eq!(s, before, "every bad input left the state alone");
     let rendered = s.frame(W, H, 1.0);
     assert!(!rendered.is_empty());
@@ -365,9 +368,10 @@ fn bad_input_keeps_the_last_good_state() {
 #[wasm_bindgen_test(unsupported = test)]
 fn reset_returns_to_sixty_degrees_about_one_two_two() {
     let mut s = scene(DVec3::Y, 2.0, DVec3::ONE);
-    s.orbit(1.0, 0.3).expect("finite");
-    s.reset();
-    assert_eq!(s, Conventions::default());
+    s.camera.orbit(1.0, 0.3).expect("finite");
+    // Reset applies the defaults.
+    assert!(s.set_state(ConventionsScene::defaults().into()).is_empty());
+    assert_eq!(s, ConventionsScene::default());
     assert_vec3("axis", s.axis(), DVec3::new(1.0, 2.0, 2.0) / 3.0, 1e-15);
     assert_close("angle", s.angle(), PI / 3.0, 1e-15);
     assert_vec3("v", s.vector(), DVec3::X, 0.0);
@@ -375,12 +379,157 @@ fn reset_returns_to_sixty_degrees_about_one_two_two() {
     assert_close("w", s.quaternion().w, 3.0_f64.sqrt() / 2.0, 1e-15);
 }
 
+/// Every field changed from the defaults; the axis unnormalized and the angle past a whole
+/// turn, as a student would type them.
+fn given() -> ConventionsState {
+    ConventionsState {
+        axis: [0.0, -3.0, 4.0],
+        angle: -7.5,
+        vector: [0.25, -2.0, 1.5],
+        camera: [2.5, -1.0],
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_state_comes_back_exactly_as_given() {
+    contract_holds::<ConventionsScene>(given());
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_defaults_are_sixty_degrees_about_1_2_2_as_typed_and_v_on_x() {
+    let d = ConventionsScene::defaults();
+    assert_eq!(d.axis, [1.0, 2.0, 2.0], "the axis as a link writes it");
+    assert_eq!(
+        d.angle,
+        std::f64::consts::FRAC_PI_3,
+        "pi/3 correctly rounded"
+    );
+    assert_eq!(d.vector, [1.0, 0.0, 0.0]);
+    assert_eq!(d.camera, default_camera().orbit_angles());
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn a_zero_axis_a_non_number_or_an_overflowing_v_is_refused_by_name() {
+    let mut s = ConventionsScene::default();
+    let zero = ConventionsPatch {
+        axis: Some([0.0, 0.0, 0.0]),
+        ..Default::default()
+    };
+    refuses(&mut s, zero, "axis", "no direction");
+    let angle = ConventionsPatch {
+        angle: Some(f64::NAN),
+        ..Default::default()
+    };
+    refuses(&mut s, angle, "angle", "finite");
+    let huge = ConventionsPatch {
+        vector: Some([f64::MAX; 3]),
+        ..Default::default()
+    };
+    refuses(&mut s, huge, "vector", "too large");
+    let camera = ConventionsPatch {
+        camera: Some([0.0, f64::INFINITY]),
+        ..Default::default()
+    };
+    refuses(&mut s, camera, "camera", "finite");
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn one_bad_field_does_not_stop_the_others() {
+    let mut s = ConventionsScene::default();
+    let refused = s.set_state(ConventionsPatch {
+        axis: Some([0.0, 0.0, 0.0]),
+        vector: Some([0.0, 1.0, 0.0]),
+        ..Default::default()
+    });
+    assert_eq!(refused.len(), 1);
+    assert_eq!(s.state().vector, [0.0, 1.0, 0.0]);
+    assert_eq!(s.state().axis, ConventionsScene::defaults().axis);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_readouts_of_90_degrees_about_0_0_2_take_x_to_y_both_ways() {
+    // Given axis (0, 0, 2), angle pi/2, v = (1, 0, 0): a = (0, 0, 1),
+    // q = (cos 45deg, a sin 45deg) = (1/sqrt 2, 0, 0, 1/sqrt 2).
+    // R_q (lecture, 1 - 2(y^2 + z^2) etc. with x = y = 0, z = w = 1/sqrt 2): rows (0, -1, 0),
+    // (1, 0, 0), (0, 0, 1); R_q v = (0, 1, 0). R_q^T has rows (0, 1, 0), (-1, 0, 0), (0, 0, 1),
+    // and v R_q^T is v's row of R_q^T: (0, 1, 0). q v q^-1 = (0, 1, 0) too; |v| = 1 is within
+    // the drawn lengths [0.5, 1.7], so the drawn scale is 1.
+    let mut s = ConventionsScene::default();
+    let refused = s.set_state(ConventionsPatch {
+        axis: Some([0.0, 0.0, 2.0]),
+        angle: Some(FRAC_PI_2),
+        vector: Some([1.0, 0.0, 0.0]),
+        ..Default::default()
+    });
+    assert!(refused.is_empty());
+    assert_eq!(s.state().axis, [0.0, 0.0, 2.0], "the axis as given");
+    let r = s.readouts();
+    let h = std::f64::consts::FRAC_1_SQRT_2;
+    assert_all_close("q", &r.q, &[h, 0.0, 0.0, h], 1e-15);
+    assert_close("angle", r.angle, FRAC_PI_2, 0.0);
+    assert_all_close("a", &r.axis, &[0.0, 0.0, 1.0], 0.0);
+    assert_all_close("v", &r.vector, &[1.0, 0.0, 0.0], 0.0);
+    let y = [0.0, 1.0, 0.0];
+    assert_all_close("R_q v", &r.column_image, &y, 1e-15);
+    assert_all_close("v R_q^T", &r.row_image, &y, 1e-15);
+    assert_all_close("q v q^-1", &r.quaternion_image, &y, 1e-15);
+    let m = [
+        0.0, -1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    ];
+    let mt = [
+        0.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    ];
+    assert_all_close("R_q", &r.column_matrix, &m, 1e-15);
+    assert_all_close("R_q^T", &r.row_matrix, &mt, 1e-15);
+    assert!(r.difference <= 1e-15, "{:e}", r.difference);
+    assert_close("drawn scale", r.drawn_scale, 1.0, 0.0);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_records_declare_their_link_names_and_typescript_types() {
+    let fields = declared_fields::<ConventionsState>();
+    assert_eq!(
+        fields,
+        [
+            "axis: [number, number, number]",
+            "angle: number",
+            "vector: [number, number, number]",
+            "camera: [number, number]"
+        ]
+    );
+    let readouts = declared_fields::<ConventionsReadouts>();
+    assert!(readouts.contains(&"columnImage: [number, number, number]".to_string()));
+    assert!(readouts.contains(&"drawnScale: number".to_string()));
+}
+
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
     use crate::common::browser::{canvas, pixel};
+    use js_sys::{Array, Object, Reflect};
     use quaternion_playground::bindings::ConventionsScene;
     use quaternion_playground::renderer::BACKGROUND;
+    use wasm_bindgen::{JsCast, JsValue};
+
+    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
+        let o = Object::new();
+        for (k, v) in pairs {
+            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
+        }
+        o.into()
+    }
+
+    fn numbers_js(values: &[f64]) -> JsValue {
+        values
+            .iter()
+            .map(|v| JsValue::from_f64(*v))
+            .collect::<Array>()
+            .into()
+    }
+
+    fn get(o: &JsValue, k: &str) -> JsValue {
+        Reflect::get(o, &JsValue::from_str(k)).expect("get")
+    }
 
     fn numbers(values: js_sys::Array) -> Vec<f64> {
         values
@@ -402,15 +551,27 @@ mod in_the_browser {
             .map_err(|_| "new")
             .expect("a scene");
         // v along the axis (z), so nothing is drawn over the x and y axes' outer parts.
-        scene
-            .set_axis(0.0, 0.0, 1.0)
-            .map_err(|_| "axis")
-            .expect("ok");
-        scene
-            .set_vector(0.0, 0.0, 0.5)
-            .map_err(|_| "v")
-            .expect("ok");
-        assert!(scene.set_axis(0.0, 0.0, 0.0).is_err(), "the zero axis");
+        let patch = object(&[
+            ("axis", numbers_js(&[0.0, 0.0, 1.0])),
+            ("vector", numbers_js(&[0.0, 0.0, 0.5])),
+        ]);
+        let refused: Array = scene
+            .set_state(patch.unchecked_ref())
+            .map_err(|_| "an object")
+            .expect("ok")
+            .unchecked_into();
+        assert_eq!(refused.length(), 0);
+        let zero = object(&[("axis", numbers_js(&[0.0, 0.0, 0.0]))]);
+        let refused: Array = scene
+            .set_state(zero.unchecked_ref())
+            .map_err(|_| "an object")
+            .expect("ok")
+            .unchecked_into();
+        assert_eq!(refused.length(), 1, "the zero axis");
+        assert_eq!(
+            get(&refused.get(0), "name").as_string().as_deref(),
+            Some("axis")
+        );
         scene.draw().map_err(|_| "draw").expect("drawing works");
         assert_eq!(pixel(&ctx, W - 3.0, H - 3.0), BACKGROUND);
         for (axis, channel) in [(DVec3::X, 0), (DVec3::Y, 1)] {
@@ -422,14 +583,16 @@ mod in_the_browser {
                 "{axis:?} axis pixel at ({x:.0}, {y:.0}) is {rgb:?}"
             );
         }
+        let state: JsValue = scene.state().into();
         assert_all_close(
-            "the axis stayed z",
-            &numbers(scene.axis()),
+            "the axis stayed z, as given",
+            &numbers(get(&state, "axis").unchecked_into()),
             &[0.0, 0.0, 1.0],
             0.0,
         );
-        let m = numbers(scene.row_matrix());
-        let c = numbers(scene.column_matrix());
+        let r: JsValue = scene.readouts().into();
+        let m = numbers(get(&r, "rowMatrix").unchecked_into());
+        let c = numbers(get(&r, "columnMatrix").unchecked_into());
         for r in 0..4 {
             for k in 0..4 {
                 assert_close(

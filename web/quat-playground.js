@@ -12,7 +12,7 @@ import init, * as core from './pkg/quaternion_playground.js';
 import { el, errorText } from './lib/dom.js';
 import { createSettings } from './lib/settings.js';
 import { hostScene, attributePairs } from './lib/host.js';
-import { paramsOf, quote } from './lib/state.js';
+import { paramsOf, quote, SETTING_PARAMS } from './lib/state.js';
 import { statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
 
@@ -24,7 +24,8 @@ let ready = null;
 const loadCore = () => (ready ??= init().then(() => core));
 
 /** Every attribute name an element reacts to: the scene and every scene's parameters. */
-const OBSERVED = [...new Set(['scene', 'v', ...SCENES.flatMap((s) => Object.keys(paramsOf(s)))])];
+// (A kit scene's `params` need the loaded core for their defaults: its `paramNames` do not.)
+const OBSERVED = [...new Set(['scene', 'v', ...Object.keys(SETTING_PARAMS), ...SCENES.flatMap((s) => s.paramNames ?? Object.keys(paramsOf(s)))])];
 
 export class QuatPlayground extends HTMLElement {
   static observedAttributes = OBSERVED;

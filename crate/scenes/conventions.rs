@@ -1,4 +1,4 @@
-//! Scene 4, conventions: the same rotation written the ways libraries write it.
+//! Conventions (`conventions`): the same rotation written the ways libraries write it.
 //!
 //! - The lecture's `R_q` for column vectors (`v' = R_q v`, as glam does) next to its transpose
 //!   for a row-vector library (`v' = v R_q^T`, as the lecture's course library does): both give
@@ -9,14 +9,17 @@
 //!
 //! The component order (w, x, y, z) or (x, y, z, w) and the angle unit are display settings of
 //! the page; here everything is in the core's conventions: (w, x, y, z) and radians.
-//! Pure math: no web types, so all of it is tested natively.
+//! Pure math: no web types, so all of it is tested natively. The state is kept as given
+//! ([`ConventionsState`]: the axis as typed); the unit axis is derived when read.
 
 use glam::{DMat4, DQuat, DVec3};
 
 use crate::error::{finite, MathError, MathResult};
-use crate::matrix::{to_rows, transform_point};
+use crate::matrix::{to_row_major, to_rows, transform_point};
+use crate::picture::Viewport;
 use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape, BACKGROUND};
-use crate::quaternion::{rotate_vector, IDENTITY};
+use crate::quaternion::{components, rotate_vector, IDENTITY};
+use crate::record::Refusal;
 use crate::rotation::{
     axis_direction, rotation_axis, rotation_quaternion, row_vector_rotation_quaternion,
 };
@@ -103,9 +106,11 @@ pub fn default_camera() -> Camera {
     }
 }
 
-/// The scene's state: a rotation (unit axis and angle in radians), a vector `v`, and the camera.
+/// The scene's state: a rotation (the axis as given, its unit direction, and the angle in
+/// radians), a vector `v`, and the camera.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Conventions {
+pub struct ConventionsScene {
+    axis_given: DVec3,
     axis: DVec3,
     angle: f64,
     vector: DVec3,
@@ -113,11 +118,12 @@ pub struct Conventions {
     pub camera: Camera,
 }
 
-impl Default for Conventions {
-    /// 60 degrees about (1, 2, 2) / 3, and `v = (1, 0, 0)`: a rotation whose matrix is not
-    /// symmetric, so `R_q` and its transpose visibly differ.
-    fn default() -> Conventions {
-        Conventions {
+impl Default for ConventionsScene {
+    /// 60 degrees about (1, 2, 2) (unit (1, 2, 2) / 3), and `v = (1, 0, 0)`: a rotation whose
+    /// matrix is not symmetric, so `R_q` and its transpose visibly differ.
+    fn default() -> ConventionsScene {
+        ConventionsScene {
+            axis_given: DVec3::new(1.0, 2.0, 2.0),
             axis: DVec3::new(1.0, 2.0, 2.0) / 3.0,
             angle: std::f64::consts::FRAC_PI_3,
             vector: DVec3::X,
@@ -126,12 +132,18 @@ impl Default for Conventions {
     }
 }
 
-impl Conventions {
-    /// Sets the rotation axis (any nonzero length; normalized). On error the old axis stays.
-    /// Singular input: the zero axis gives [`MathError::ZeroAxis`].
+impl ConventionsScene {
+    /// Sets the rotation axis (any nonzero length; kept as given, used normalized). On error
+    /// the old axis stays. Singular input: the zero axis gives [`MathError::ZeroAxis`].
     pub fn set_axis(&mut self, axis: DVec3) -> MathResult<()> {
         self.axis = axis_direction(axis)?;
+        self.axis_given = axis;
         Ok(())
+    }
+
+    /// The axis as given (any nonzero length).
+    pub fn axis_given(&self) -> DVec3 {
+        self.axis_given
     }
 
     /// The unit rotation axis.
@@ -157,7 +169,7 @@ impl Conventions {
         finite("v x", v.x)?;
         finite("v y", v.y)?;
         finite("v z", v.z)?;
-        let trial = Conventions { vector: v, ..*self };
+        let trial = ConventionsScene { vector: v, ..*self };
         let images = [
             trial.column_image(),
             trial.row_image(),
@@ -175,21 +187,6 @@ impl Conventions {
     /// The vector `v`.
     pub fn vector(&self) -> DVec3 {
         self.vector
-    }
-
-    /// Back to the default rotation, vector and camera.
-    pub fn reset(&mut self) {
-        *self = Conventions::default();
-    }
-
-    /// Orbits the camera by `d_yaw` and `d_pitch` radians (pitch kept within +-1.5).
-    /// Non-finite input is an error and leaves the camera alone.
-    pub fn orbit(&mut self, d_yaw: f64, d_pitch: f64) -> MathResult<()> {
-        finite("the orbit yaw", d_yaw)?;
-        finite("the orbit pitch", d_pitch)?;
-        self.camera.yaw = (self.camera.yaw + d_yaw).rem_euclid(std::f64::consts::TAU);
-        self.camera.pitch = (self.camera.pitch + d_pitch).clamp(-1.5, 1.5);
-        Ok(())
     }
 
     /// The rotation quaternion `q = (cos(theta/2), a sin(theta/2))`, in the core's (w, x, y, z).
@@ -427,6 +424,111 @@ struct Picture {
     /// Arrowhead length, pixels.
     arrow: f64,
     drawn: Vec<Drawn>,
+}
+
+crate::record! {
+    /// The conventions scene's state as given: the link's parameters (README, "Links"). The
+    /// component order, the angle unit and the decimals are the page's settings, not state.
+    pub struct ConventionsState, patch ConventionsPatch {
+        /// The rotation axis as typed, x, y, z (any nonzero length; used normalized).
+        axis: [f64; 3] => "axis",
+        /// The rotation angle, radians, as given (`theta + 2 pi` gives `-q`).
+        angle: f64 => "angle",
+        /// The vector `v` that is rotated.
+        vector: [f64; 3] => "vector",
+        /// The camera's yaw and pitch, radians.
+        camera: [f64; 2] => "camera",
+    }
+}
+
+crate::record! {
+    /// Every number the conventions scene shows.
+    pub struct ConventionsReadouts {
+        /// `q = (cos(theta/2), a sin(theta/2))`, `[w, x, y, z]`.
+        q: [f64; 4] => "q",
+        /// The angle theta, radians.
+        angle: f64 => "angle",
+        /// The unit axis `a`.
+        axis: [f64; 3] => "axis",
+        /// The vector `v`.
+        vector: [f64; 3] => "vector",
+        /// `v' = R_q v` (column vectors).
+        column_image: [f64; 3] => "columnImage",
+        /// `v' = v R_q^T` (row vectors).
+        row_image: [f64; 3] => "rowImage",
+        /// `v' = q v q^-1`.
+        quaternion_image: [f64; 3] => "quaternionImage",
+        /// The lecture's `R_q`, 16 numbers row by row.
+        column_matrix: [f64; 16] => "columnMatrix",
+        /// `R_q^T`, a row-vector library's matrix, 16 numbers row by row.
+        row_matrix: [f64; 16] => "rowMatrix",
+        /// The largest component of `|R_q v - v R_q^T|` (0 up to rounding).
+        difference: f64 => "difference",
+        /// The factor `v` and `v'` are drawn at to fit the picture.
+        drawn_scale: f64 => "drawnScale",
+    }
+}
+
+impl crate::scenes::Scene for ConventionsScene {
+    type State = ConventionsState;
+    type Patch = ConventionsPatch;
+    type Readouts = ConventionsReadouts;
+
+    fn state(&self) -> ConventionsState {
+        ConventionsState {
+            axis: self.axis_given.to_array(),
+            angle: self.angle,
+            vector: self.vector.to_array(),
+            camera: self.camera.orbit_angles(),
+        }
+    }
+
+    fn set_state(&mut self, p: ConventionsPatch) -> Vec<Refusal> {
+        let mut r = crate::scenes::Refusals::default();
+        if let Some(v) = p.axis {
+            r.check("axis", self.set_axis(DVec3::from_array(v)));
+        }
+        if let Some(a) = p.angle {
+            r.check("angle", self.set_angle(a));
+        }
+        if let Some(v) = p.vector {
+            r.check("vector", self.set_vector(DVec3::from_array(v)));
+        }
+        if let Some([yaw, pitch]) = p.camera {
+            r.check("camera", self.camera.set_orbit(yaw, pitch));
+        }
+        r.into_vec()
+    }
+
+    fn readouts(&self) -> ConventionsReadouts {
+        ConventionsReadouts {
+            q: components(self.quaternion()),
+            angle: self.angle,
+            axis: self.axis.to_array(),
+            vector: self.vector.to_array(),
+            column_image: self.column_image().to_array(),
+            row_image: self.row_image().to_array(),
+            quaternion_image: self.quaternion_image().to_array(),
+            column_matrix: to_row_major(self.column_matrix()),
+            row_matrix: to_row_major(self.row_matrix()),
+            difference: self.difference(),
+            drawn_scale: self.drawn_scale(),
+        }
+    }
+
+    fn frame(&self, view: &Viewport) -> MathResult<Vec<Drawn>> {
+        crate::scene::check_viewport(view.width, view.height, 1.0)?;
+        Ok(ConventionsScene::frame(
+            self,
+            view.width,
+            view.height,
+            view.emphasis,
+        ))
+    }
+
+    fn camera_mut(&mut self) -> Option<&mut Camera> {
+        Some(&mut self.camera)
+    }
 }
 
 impl Picture {
