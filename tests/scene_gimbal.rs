@@ -1,4 +1,4 @@
-//! Scene 6, gimbal lock: the rings follow the Euler order, the lock at a middle angle of +-90
+//! The gimbal-lock scene (`gimbal`): the rings follow the Euler order, the lock at a middle angle of +-90
 //! degrees makes the first and third rings turn about one axis, a quaternion turns where the
 //! locked gimbal cannot, and Euler-angle interpolation strays from slerp. Expected values are
 //! derived by hand (in the comments) or taken from glam as an oracle.
@@ -25,8 +25,8 @@ fn deg(d: f64) -> f64 {
     d * PI / 180.0
 }
 
-fn gimbal(order: &str, angles: [f64; 3]) -> Gimbal {
-    let mut g = Gimbal::default();
+fn gimbal(order: &str, angles: [f64; 3]) -> GimbalScene {
+    let mut g = GimbalScene::default();
     g.set_order(order).expect("a known order");
     g.set_angles(angles).expect("finite angles");
     g
@@ -252,7 +252,7 @@ fn changing_the_order_keeps_the_orientation_and_rearranges_the_rings() {
 fn euler_interpolation_lerps_each_angle_while_slerp_takes_the_short_way() {
     // The default start and end (YXZ): (-90, 80, 90) and (90, 80, -90). By hand
     // R0^-1 R1 = Rz(-90) Rx(-80) Ry(180) Rx(80) Rz(-90) = Ry(2 * 80 + 180): 20 degrees apart.
-    let mut g = Gimbal::default();
+    let mut g = GimbalScene::default();
     let q0 = DQuat::from_euler(EulerRot::YXZ, deg(-90.0), deg(80.0), deg(90.0));
     let q1 = DQuat::from_euler(EulerRot::YXZ, deg(90.0), deg(80.0), deg(-90.0));
     assert_close(
@@ -303,7 +303,7 @@ fn euler_interpolation_lerps_each_angle_while_slerp_takes_the_short_way() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn playing_goes_back_and_forth_between_t_0_and_1_at_a_quarter_per_second() {
-    let mut g = Gimbal::default();
+    let mut g = GimbalScene::default();
     g.advance(1.0).expect("finite");
     assert_close("paused: t stays", g.t(), 0.0, 0.0);
     g.set_playing(true);
@@ -422,7 +422,7 @@ fn frame_draws_sorted_rings_a_legend_and_at_the_lock_a_banner_and_the_lost_axis(
         "the lost axis is drawn"
     );
 
-    let mut g = Gimbal::default();
+    let mut g = GimbalScene::default();
     g.set_t(0.3).expect("finite");
     let interpolating = g.frame(W, H, 1.0).expect("draws");
     assert!(
@@ -453,12 +453,314 @@ fn frame_draws_sorted_rings_a_legend_and_at_the_lock_a_banner_and_the_lost_axis(
     }
 }
 
+mod contract {
+    use super::*;
+    use crate::common::contract::*;
+    use quaternion_playground::record::Field;
+    use quaternion_playground::scenes::Scene;
+
+    /// Every field changed; the angles past a whole turn and out of (-pi, pi], as typed.
+    fn given() -> GimbalState {
+        GimbalState {
+            euler: "ZXY".into(),
+            angles: [7.0, -4.0, 0.25],
+            start: [0.1, 0.2, 7.5],
+            end: [-6.5, 0.4, 2.5],
+            t: 0.6,
+            interpolate: true,
+            camera: [1.25, -0.5],
+            play: true,
+        }
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_state_comes_back_exactly_as_given() {
+        contract_holds::<GimbalScene>(given());
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_defaults_are_yxz_at_30_25_15_degrees_with_the_near_lock_interpolation() {
+        let d = GimbalScene::defaults();
+        assert_eq!(d.euler, "YXZ");
+        assert_eq!(d.angles, [30.0, 25.0, 15.0].map(deg));
+        assert_eq!(d.start, [-90.0, 80.0, 90.0].map(deg));
+        assert_eq!(d.end, [90.0, 80.0, -90.0].map(deg));
+        assert_eq!((d.t, d.interpolate, d.play), (0.0, false, false));
+        assert_eq!(d.camera, default_camera().orbit_angles());
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn angles_out_of_range_stay_as_given_and_the_rings_use_them_wrapped() {
+        let mut s = GimbalScene::default();
+        let refused = s.set_state(GimbalPatch {
+            angles: Some([deg(390.0), deg(-200.0), deg(15.0)]),
+            ..Default::default()
+        });
+        assert!(refused.is_empty());
+        assert_eq!(s.state().angles, [deg(390.0), deg(-200.0), deg(15.0)]);
+        // 390 - 360 = 30; -200 + 360 = 160; 15 in range, kept bit for bit.
+        let r = s.readouts();
+        assert_all_close(
+            "wrapped",
+            &r.angles,
+            &[deg(30.0), deg(160.0), deg(15.0)],
+            1e-14,
+        );
+        assert_eq!(r.angles[2], deg(15.0));
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn a_bad_order_or_a_non_finite_number_is_refused_by_name_and_the_value_stays() {
+        let mut s = GimbalScene::default();
+        let cases = [
+            (
+                GimbalPatch {
+                    euler: Some("XYW".into()),
+                    ..Default::default()
+                },
+                "euler",
+                "unknown Euler order",
+            ),
+            (
+                GimbalPatch {
+                    angles: Some([0.0, f64::NAN, 0.0]),
+                    ..Default::default()
+                },
+                "angles",
+                "angle b must be a finite number",
+            ),
+            (
+                GimbalPatch {
+                    start: Some([f64::INFINITY, 0.0, 0.0]),
+                    ..Default::default()
+                },
+                "start",
+                "the start angle a",
+            ),
+            (
+                GimbalPatch {
+                    end: Some([0.0, 0.0, f64::NEG_INFINITY]),
+                    ..Default::default()
+                },
+                "end",
+                "the end angle c",
+            ),
+            (
+                GimbalPatch {
+                    t: Some(f64::NAN),
+                    ..Default::default()
+                },
+                "t",
+                "finite",
+            ),
+            (
+                GimbalPatch {
+                    camera: Some([f64::NAN, 0.0]),
+                    ..Default::default()
+                },
+                "camera",
+                "the camera yaw",
+            ),
+        ];
+        for (patch, name, words) in cases {
+            refuses(&mut s, patch, name, words);
+        }
+        // One bad field does not stop the others.
+        let refused = s.set_state(GimbalPatch {
+            euler: Some("nope".into()),
+            t: Some(0.5),
+            ..Default::default()
+        });
+        assert_eq!(refused.len(), 1);
+        assert_eq!(s.state().euler, "YXZ");
+        assert_eq!((s.state().t, s.state().interpolate), (0.5, true));
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn angles_alone_leave_the_interpolation_and_t_or_play_alone_show_it() {
+        let mut s = GimbalScene::default();
+        s.set_state(GimbalPatch {
+            t: Some(0.25),
+            ..Default::default()
+        });
+        assert!(s.state().interpolate, "t shows the interpolation");
+        s.set_state(GimbalPatch {
+            angles: Some([0.1, 0.2, 0.3]),
+            ..Default::default()
+        });
+        assert!(!s.state().interpolate, "a pose leaves it");
+        assert_eq!(s.readouts().angles, [0.1, 0.2, 0.3]);
+        s.set_state(GimbalPatch {
+            play: Some(true),
+            ..Default::default()
+        });
+        assert!(s.state().interpolate && s.state().play, "play shows it");
+        // Changing only the order re-expresses the given pose in the new order.
+        s.set_state(GimbalPatch {
+            interpolate: Some(false),
+            play: Some(false),
+            ..Default::default()
+        });
+        assert_eq!(s.readouts().angles, [0.1, 0.2, 0.3], "back at the pose");
+        let before = s.orientation();
+        s.set_state(GimbalPatch {
+            euler: Some("XYZEx".into()),
+            ..Default::default()
+        });
+        assert_same_rotation("the cube stays", s.orientation(), before, 1e-9);
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_readouts_at_the_lock_are_the_lectures_numbers() {
+        // YXZ at (30, 90, 0) degrees. The factors are q_y(30) = (cos 15, 0, sin 15, 0),
+        // q_x(90) = (cos 45, sin 45, 0, 0) and q_z(0) = 1. Their product, with
+        // (w1, v1)(w2, v2) = (w1 w2 - v1.v2, w1 v2 + w2 v1 + v1 x v2) and
+        // (0, s15, 0) x (s45, 0, 0) = (0, 0, -s15 s45):
+        // q = (c15 c45, c15 s45, s15 c45, -s15 s45).
+        // The lock test is cos b = cos 90 = 0 (6e-17 in floating point): locked. a turns about
+        // y, c about Ry(30) Rx(90) e_z = (0, -1, 0), b about Ry(30) e_x = (cos 30, 0, -sin 30);
+        // the lost axis n = y x (cos 30, 0, -sin 30) = (-sin 30, 0, -cos 30).
+        let mut s = GimbalScene::default();
+        let refused = s.set_state(GimbalPatch {
+            angles: Some([deg(30.0), deg(90.0), 0.0]),
+            ..Default::default()
+        });
+        assert!(refused.is_empty());
+        let r = s.readouts();
+        let (c15, s15, c45, s45) = (
+            deg(15.0).cos(),
+            deg(15.0).sin(),
+            deg(45.0).cos(),
+            deg(45.0).sin(),
+        );
+        assert_all_close(
+            "q",
+            &r.q,
+            &[c15 * c45, c15 * s45, s15 * c45, -s15 * s45],
+            1e-15,
+        );
+        let names: Vec<(&str, &str, &str)> = r
+            .rings
+            .iter()
+            .map(|g| (g.name.as_str(), g.axis.as_str(), g.angle.as_str()))
+            .collect();
+        assert_eq!(
+            names,
+            [
+                ("outer", "Y", "a"),
+                ("middle", "X", "b"),
+                ("inner", "Z", "c")
+            ]
+        );
+        assert_all_close("q_y(30)", &r.rings[0].factor, &[c15, 0.0, s15, 0.0], 1e-15);
+        assert_all_close("q_x(90)", &r.rings[1].factor, &[c45, s45, 0.0, 0.0], 1e-15);
+        assert_all_close("q_z(0)", &r.rings[2].factor, &[1.0, 0.0, 0.0, 0.0], 0.0);
+        assert_eq!(r.lock, "locked");
+        assert!(!r.proper);
+        assert_close("cos b", r.lock_test, 0.0, 1e-16);
+        assert_close("at the lock", r.lock_distance, 0.0, 1e-15);
+        assert!(r.back_locked, "toEuler flags the lock");
+        assert_all_close("a about y", &r.axis_a, &[0.0, 1.0, 0.0], 1e-15);
+        assert_all_close("c about -y", &r.axis_c, &[0.0, -1.0, 0.0], 1e-15);
+        let (c30, s30) = (deg(30.0).cos(), deg(30.0).sin());
+        assert_all_close("b", &r.axis_b, &[c30, 0.0, -s30], 1e-15);
+        assert_all_close("n", &r.lost_axis, &[-s30, 0.0, -c30], 1e-15);
+        assert_eq!(r.turn, None);
+        // A 10 degree turn about n: the angles jump by (-90, -10, -90) degrees (derived in
+        // a_10_degree_quaternion_turn_at_the_lock_makes_two_euler_angles_jump_90_degrees).
+        s.turn_by_quaternion(deg(10.0)).expect("finite");
+        let turn = s.readouts().turn.expect("a turn");
+        assert_all_close("axis", &turn.axis, &[-s30, 0.0, -c30], 1e-15);
+        assert_eq!(turn.angle, deg(10.0));
+        assert_all_close(
+            "jumps",
+            &turn.jumps,
+            &[deg(-90.0), deg(-10.0), deg(-90.0)],
+            1e-12,
+        );
+        // At t = 1/4 of the default interpolation each angle is lerped:
+        // (-90, 80, 90) + (180, 0, -180) / 4 = (-45, 80, 45).
+        let mut s = GimbalScene::default();
+        s.set_state(GimbalPatch {
+            t: Some(0.25),
+            ..Default::default()
+        });
+        let r = s.readouts();
+        let oracle = DQuat::from_euler(EulerRot::YXZ, deg(-45.0), deg(80.0), deg(45.0));
+        assert_same_rotation(
+            "Euler lerp",
+            DQuat::from_array([
+                r.euler_lerp[1],
+                r.euler_lerp[2],
+                r.euler_lerp[3],
+                r.euler_lerp[0],
+            ]),
+            oracle,
+            1e-12,
+        );
+        assert_all_close(
+            "the pose is the lerp",
+            &r.angles,
+            &[deg(-45.0), deg(80.0), deg(45.0)],
+            1e-14,
+        );
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_records_declare_their_link_names_and_typescript_types() {
+        let fields = declared_fields::<GimbalState>();
+        assert_eq!(fields[0], "euler: string");
+        assert_eq!(fields[1], "angles: [number, number, number]");
+        assert_eq!(fields[5], "interpolate: boolean");
+        assert_eq!(fields.len(), 8);
+        let names = value_names(&given().to_value());
+        let declared: Vec<&str> = fields
+            .iter()
+            .map(|f| f.split(':').next().unwrap())
+            .collect();
+        assert_eq!(names, declared);
+        let readouts = declared_fields::<GimbalReadouts>();
+        assert!(readouts.contains(&"rings: GimbalRing[]".to_string()));
+        assert!(readouts.contains(&"turn: GimbalTurn | null".to_string()));
+    }
+}
+
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
     use crate::common::browser::{canvas, pixel};
+    use js_sys::{Array, Object, Reflect};
     use quaternion_playground::bindings::GimbalScene;
     use quaternion_playground::picture::BACKGROUND;
+    use wasm_bindgen::{JsCast, JsValue};
+
+    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
+        let o = Object::new();
+        for (k, v) in pairs {
+            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
+        }
+        o.into()
+    }
+
+    fn get(o: &JsValue, k: &str) -> JsValue {
+        Reflect::get(o, &JsValue::from_str(k)).expect("get")
+    }
+
+    fn numbers(values: &[f64]) -> JsValue {
+        values
+            .iter()
+            .map(|v| JsValue::from_f64(*v))
+            .collect::<Array>()
+            .into()
+    }
+
+    fn set(scene: &mut GimbalScene, patch: &[(&str, JsValue)]) -> Array {
+        scene
+            .set_state(object(patch).unchecked_ref())
+            .map_err(|_| "setState")
+            .expect("an object")
+            .unchecked_into()
+    }
 
     #[wasm_bindgen_test]
     fn gimbal_scene_draws_the_outer_ring_in_the_colour_of_its_axis() {
@@ -466,19 +768,17 @@ mod in_the_browser {
         let mut scene = GimbalScene::new(ctx.clone(), W, H, 1.0)
             .map_err(|_| "new")
             .expect("a scene");
-        // XYZ at rest: the outer ring turns about x, so it lies in the y-z plane. Orbit the
-        // camera onto the +x axis (yaw pi/2, pitch 0) so that ring faces the camera as a circle.
-        scene.set_order("XYZ").map_err(|_| "order").expect("known");
-        scene
-            .set_angles(0.0, 0.0, 0.0)
-            .map_err(|_| "angles")
-            .expect("finite");
-        scene.reset_camera();
-        let camera_yaw = 0.6_f64;
-        scene
-            .orbit(FRAC_PI_2 - camera_yaw, -0.45)
-            .map_err(|_| "orbit")
-            .expect("finite");
+        // XYZ at rest: the outer ring turns about x, so it lies in the y-z plane. Put the camera
+        // on the +x axis (yaw pi/2, pitch 0) so that ring faces the camera as a circle.
+        let refused = set(
+            &mut scene,
+            &[
+                ("euler", JsValue::from_str("XYZ")),
+                ("angles", numbers(&[0.0, 0.0, 0.0])),
+                ("camera", numbers(&[FRAC_PI_2, 0.0])),
+            ],
+        );
+        assert_eq!(refused.length(), 0);
         scene.draw().map_err(|_| "draw").expect("draws");
         assert_eq!(
             pixel(&ctx, 2.0, H - 2.0),
@@ -495,8 +795,64 @@ mod in_the_browser {
             rgb[0] > rgb[1] && rgb[0] > rgb[2],
             "outer ring about x is red there: {rgb:?}"
         );
-        assert!(scene.set_angles(f64::NAN, 0.0, 0.0).is_err(), "NaN refused");
-        assert!(scene.set_order("nope").is_err(), "unknown order refused");
-        assert_eq!(scene.order(), "XYZ");
+        let refused = set(
+            &mut scene,
+            &[
+                ("angles", numbers(&[f64::NAN, 0.0, 0.0])),
+                ("euler", JsValue::from_str("nope")),
+            ],
+        );
+        let names: Vec<String> = refused
+            .iter()
+            .map(|r| get(&r, "name").as_string().unwrap_or_default())
+            .collect();
+        assert_eq!(
+            names,
+            ["euler", "angles"],
+            "NaN and an unknown order refused"
+        );
+        let state: JsValue = scene.state().into();
+        assert_eq!(get(&state, "euler").as_string().as_deref(), Some("XYZ"));
+    }
+
+    #[wasm_bindgen_test]
+    fn the_class_gives_named_readouts_and_turns_by_a_quaternion() {
+        let ctx = canvas(200, 200);
+        let mut scene = GimbalScene::new(ctx, 200.0, 200.0, 1.0)
+            .map_err(|_| "new")
+            .expect("a scene");
+        set(
+            &mut scene,
+            &[("angles", numbers(&[deg(390.0), deg(90.0), 0.0]))],
+        );
+        let state: JsValue = scene.state().into();
+        let angles: Array = get(&state, "angles").unchecked_into();
+        assert_eq!(
+            angles.get(0).as_f64(),
+            Some(deg(390.0)),
+            "as given, not wrapped"
+        );
+        let r: JsValue = scene.readouts().into();
+        assert_eq!(get(&r, "lock").as_string().as_deref(), Some("locked"));
+        assert!(get(&r, "turn").is_null(), "no turn yet");
+        let rings: Array = get(&r, "rings").unchecked_into();
+        assert_eq!(get(&rings.get(0), "axis").as_string().as_deref(), Some("Y"));
+        scene
+            .turn_by_quaternion(None)
+            .map_err(|_| "turn")
+            .expect("finite");
+        let r: JsValue = scene.readouts().into();
+        let jumps: Array = get(&get(&r, "turn"), "jumps").unchecked_into();
+        assert_close(
+            "jump of a",
+            jumps.get(0).as_f64().unwrap_or(0.0),
+            deg(-90.0),
+            1e-12,
+        );
+        assert!(scene.turn_by_quaternion(Some(f64::NAN)).is_err());
+        assert!(
+            scene.set_axis_angle(0.0, 0.0, 0.0, 1.0).is_err(),
+            "the zero axis"
+        );
     }
 }

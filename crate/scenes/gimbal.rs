@@ -1,4 +1,4 @@
-//! Scene 6, gimbal lock: three nested rings driven by Euler angles, the lock at a middle angle of
+//! The gimbal-lock scene (`gimbal`): three nested rings driven by Euler angles, the lock at a middle angle of
 //! +-90 degrees (Tait-Bryan orders) where the first and third rings turn about the same axis, the
 //! same orientation as a quaternion, and Euler-angle interpolation beside slerp.
 //!
@@ -10,8 +10,9 @@
 //! `c`, its inner ring by `a`. Each ring is drawn in the plane perpendicular to the axis it turns
 //! about, in that axis's colour, so at the lock the outer and inner rings become coplanar.
 //!
-//! Angles in radians, kept in (-pi, pi]; right-handed, y up; column vectors; components
-//! (w, x, y, z). Pure math: no web types, tested natively and in the browser.
+//! Angles in radians; the state keeps them as given (a link's `7.5` stays `7.5`) and the rings
+//! use them wrapped into (-pi, pi] ([`wrap_angle`]); right-handed, y up; column vectors;
+//! components (w, x, y, z). Pure math: no web types, tested natively and in the browser.
 
 use std::f64::consts::{PI, TAU};
 
@@ -21,7 +22,7 @@ use crate::error::{finite, MathError, MathResult};
 use crate::euler::{from_euler, to_euler, EulerAngles, EulerOrder, GIMBAL_LOCK_TOLERANCE};
 use crate::interpolation::{slerp, Path};
 use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape, BACKGROUND};
-use crate::quaternion::{conjugate, hamilton_product, rotate_vector};
+use crate::quaternion::{components, conjugate, hamilton_product, rotate_vector};
 use crate::rotation::{elementary, rotation_axis, to_axis_angle};
 use crate::scene::{
     check_viewport, lighten, shaded, Camera, BACK_FACE_ALPHA, FRONT_FACE_ALPHA,
@@ -154,11 +155,13 @@ pub struct QuaternionTurn {
 }
 
 /// The gimbal-lock scene: an Euler order, the pose's three angles, an interpolation from a start
-/// to an end triple, and the camera.
+/// to an end triple, and the camera. The triples are kept as given; the rings use them wrapped.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Gimbal {
+pub struct GimbalScene {
     order: EulerOrder,
+    /// The pose as given (used when not interpolating), radians, any finite values.
     angles: [f64; 3],
+    /// The interpolation's start and end as given, radians.
     start: [f64; 3],
     end: [f64; 3],
     t: f64,
@@ -166,8 +169,7 @@ pub struct Gimbal {
     playing: bool,
     direction: f64,
     last_turn: Option<QuaternionTurn>,
-    /// The orbiting camera.
-    pub camera: Camera,
+    camera: Camera,
 }
 
 fn degrees(values: [f64; 3]) -> [f64; 3] {
@@ -192,9 +194,11 @@ pub fn default_camera() -> Camera {
     }
 }
 
-impl Default for Gimbal {
-    fn default() -> Gimbal {
-        Gimbal {
+impl Default for GimbalScene {
+    /// Order YXZ, the pose (30, 25, 15) degrees, the interpolation from (-90, 80, 90) to
+    /// (90, 80, -90) degrees at t = 0, not shown on the rings, not playing.
+    fn default() -> GimbalScene {
+        GimbalScene {
             // Yaw about y, pitch about x, roll about z: the usual order of a y-up game engine.
             order: EulerOrder {
                 axes: [1, 0, 2],
@@ -217,10 +221,10 @@ fn finite_angles(what: &str, angles: [f64; 3]) -> MathResult<[f64; 3]> {
     for (name, value) in ANGLE_NAMES.iter().zip(angles) {
         finite(&format!("{what} angle {name}"), value)?;
     }
-    Ok(angles.map(wrap_angle))
+    Ok(angles)
 }
 
-impl Gimbal {
+impl GimbalScene {
     /// The Euler order.
     pub fn order(&self) -> EulerOrder {
         self.order
@@ -230,8 +234,12 @@ impl Gimbal {
     /// re-expressed in the new order by [`to_euler`] (so the object stays put and the rings
     /// rearrange). Errors: an unknown name gives [`MathError::UnknownEulerOrder`]; the old order
     /// stays.
+    /// The same order again changes nothing (the angles stay as given).
     pub fn set_order(&mut self, name: &str) -> MathResult<()> {
         let order = EulerOrder::parse(name)?;
+        if order == self.order {
+            return Ok(());
+        }
         let convert = |angles: [f64; 3]| -> MathResult<[f64; 3]> {
             let q = from_euler(self.order, angles[0], angles[1], angles[2])?;
             Ok(to_euler(q, order)?.angles.map(wrap_angle))
@@ -249,12 +257,23 @@ impl Gimbal {
         Ok(())
     }
 
-    /// The pose's Euler angles `[a, b, c]`, radians in (-pi, pi], in the order's sequence.
+    /// The pose's Euler angles `[a, b, c]` the rings show, radians in (-pi, pi], in the order's
+    /// sequence: the given pose wrapped, or while interpolating `start + t (end - start)`.
     pub fn angles(&self) -> [f64; 3] {
+        if self.interpolating {
+            self.euler_at(self.t)
+        } else {
+            self.angles.map(wrap_angle)
+        }
+    }
+
+    /// The pose as given (any finite radians), the one shown when not interpolating.
+    pub fn angles_given(&self) -> [f64; 3] {
         self.angles
     }
 
-    /// Sets the pose (radians, wrapped into (-pi, pi]) and leaves the interpolation.
+    /// Sets the pose (radians as given; the rings use them wrapped into (-pi, pi]) and leaves
+    /// the interpolation.
     /// Errors: a non-finite angle gives [`MathError::NotFinite`]; the old pose stays.
     pub fn set_angles(&mut self, angles: [f64; 3]) -> MathResult<()> {
         self.angles = finite_angles("the Euler", angles)?;
@@ -266,13 +285,13 @@ impl Gimbal {
 
     /// The orientation of the pose, `from_euler(order, a, b, c)`, a unit quaternion.
     pub fn orientation(&self) -> DQuat {
-        let [a, b, c] = self.angles;
+        let [a, b, c] = self.angles();
         from_euler(self.order, a, b, c).unwrap_or(DQuat::IDENTITY)
     }
 
     /// The rings of the pose.
     pub fn rings(&self) -> Rings {
-        Rings::new(self.order, self.angles)
+        Rings::new(self.order, self.angles())
     }
 
     /// `to_euler(q, order)` of the pose's quaternion: the angles read back (equal to the pose's
@@ -295,7 +314,7 @@ impl Gimbal {
     /// The number the lock test looks at: `cos b` for Tait-Bryan orders (0 at the lock,
     /// b = +-pi/2), `sin b` for proper Euler orders (0 at b = 0 or pi).
     pub fn lock_test(&self) -> f64 {
-        let b = self.angles[1];
+        let b = self.angles()[1];
         if self.order.is_proper() {
             b.sin()
         } else {
@@ -336,7 +355,7 @@ impl Gimbal {
         w[0].cross(w[1]).normalize_or(DVec3::Z)
     }
 
-    /// Turns the object by `angle` radians about the world axis [`Gimbal::lost_axis`] with a
+    /// Turns the object by `angle` radians about the world axis [`GimbalScene::lost_axis`] with a
     /// quaternion, `q' = rotation_axis(n, angle) q`, then reads the angles back with
     /// [`to_euler`] so the rings follow. Returns how much each angle had to jump: near the lock a
     /// small turn of the quaternion makes the outer and inner rings swing far.
@@ -346,9 +365,10 @@ impl Gimbal {
         let r = rotation_axis(axis, finite("the quaternion turn angle", angle)?)?;
         let q = hamilton_product(r, self.orientation());
         let after = to_euler(q, self.order)?.angles.map(wrap_angle);
+        let before = self.angles();
         let mut jumps = [0.0; 3];
         for (n, jump) in jumps.iter_mut().enumerate() {
-            *jump = wrap_angle(after[n] - self.angles[n]);
+            *jump = wrap_angle(after[n] - before[n]);
         }
         self.angles = after;
         self.interpolating = false;
@@ -372,35 +392,28 @@ impl Gimbal {
         self.set_angles(angles)
     }
 
-    /// The interpolation's start triple, radians.
+    /// The interpolation's start triple, radians wrapped into (-pi, pi].
     pub fn start(&self) -> [f64; 3] {
-        self.start
+        self.start.map(wrap_angle)
     }
 
-    /// The interpolation's end triple, radians.
+    /// The interpolation's end triple, radians wrapped into (-pi, pi].
     pub fn end(&self) -> [f64; 3] {
-        self.end
+        self.end.map(wrap_angle)
     }
 
-    /// Sets the start triple (radians, wrapped). Errors: non-finite gives
+    /// Sets the start triple (radians as given; used wrapped). Errors: non-finite gives
     /// [`MathError::NotFinite`]; the old start stays.
     pub fn set_start(&mut self, angles: [f64; 3]) -> MathResult<()> {
         self.start = finite_angles("the start", angles)?;
-        self.refresh_interpolation();
         Ok(())
     }
 
-    /// Sets the end triple (radians, wrapped). Errors as [`Gimbal::set_start`].
+    /// Sets the end triple (radians as given; used wrapped). Errors as
+    /// [`GimbalScene::set_start`].
     pub fn set_end(&mut self, angles: [f64; 3]) -> MathResult<()> {
         self.end = finite_angles("the end", angles)?;
-        self.refresh_interpolation();
         Ok(())
-    }
-
-    fn refresh_interpolation(&mut self) {
-        if self.interpolating {
-            self.angles = self.euler_at(self.t);
-        }
     }
 
     /// The interpolation parameter t in [0, 1].
@@ -408,7 +421,7 @@ impl Gimbal {
         self.t
     }
 
-    /// Whether the pose is the Euler-angle interpolation at t (set by [`Gimbal::set_t`]).
+    /// Whether the pose is the Euler-angle interpolation at t (set by [`GimbalScene::set_t`]).
     pub fn interpolating(&self) -> bool {
         self.interpolating
     }
@@ -418,16 +431,16 @@ impl Gimbal {
     pub fn set_t(&mut self, t: f64) -> MathResult<()> {
         self.t = finite("t", t)?.clamp(0.0, 1.0);
         self.interpolating = true;
-        self.angles = self.euler_at(self.t);
         self.last_turn = None;
         Ok(())
     }
 
     /// Euler-angle interpolation: each angle lerped, `start + t (end - start)` (radians).
     pub fn euler_at(&self, t: f64) -> [f64; 3] {
+        let (start, end) = (self.start(), self.end());
         let mut out = [0.0; 3];
         for (n, v) in out.iter_mut().enumerate() {
-            *v = self.start[n] + t * (self.end[n] - self.start[n]);
+            *v = start[n] + t * (end[n] - start[n]);
         }
         out
     }
@@ -440,8 +453,8 @@ impl Gimbal {
 
     /// Slerp between the start and end orientations (the short way), at t.
     pub fn slerp_at(&self, t: f64) -> MathResult<DQuat> {
-        let [a0, b0, c0] = self.start;
-        let [a1, b1, c1] = self.end;
+        let [a0, b0, c0] = self.start();
+        let [a1, b1, c1] = self.end();
         slerp(
             from_euler(self.order, a0, b0, c0)?,
             from_euler(self.order, a1, b1, c1)?,
@@ -461,9 +474,8 @@ impl Gimbal {
     /// Starts or stops playing the interpolation (playing also shows it).
     pub fn set_playing(&mut self, playing: bool) {
         self.playing = playing;
-        if playing && !self.interpolating {
+        if playing {
             self.interpolating = true;
-            self.angles = self.euler_at(self.t);
         }
     }
 
@@ -488,7 +500,6 @@ impl Gimbal {
             self.direction = 1.0;
         }
         self.t = t.clamp(0.0, 1.0);
-        self.angles = self.euler_at(self.t);
         Ok(())
     }
 
@@ -513,7 +524,7 @@ impl Gimbal {
 
     /// Puts everything back as it started (order YXZ, the default pose, camera, interpolation).
     pub fn reset(&mut self) {
-        *self = Gimbal::default();
+        *self = GimbalScene::default();
     }
 
     /// The shapes of one frame on a `width` x `height` viewport (CSS pixels), sorted far to near:
@@ -724,6 +735,218 @@ impl Gimbal {
             );
         }
         Ok(())
+    }
+}
+
+crate::record! {
+    /// The gimbal-lock scene's state as given: the link's parameters (README, "Links").
+    pub struct GimbalState, patch GimbalPatch {
+        /// The Euler order, one of glam's 24 names (`YXZ`, `XYZEx`, ...). Changing it alone
+        /// re-expresses the pose, start and end in the new order (the cube stays put).
+        euler: String => "euler",
+        /// The pose `[a, b, c]`, radians as given (the rings use them wrapped into (-pi, pi]);
+        /// shown when not interpolating.
+        angles: [f64; 3] => "angles",
+        /// The interpolation's start and end triples, radians as given.
+        start: [f64; 3] => "start",
+        end: [f64; 3] => "end",
+        /// The interpolation parameter, in [0, 1]. Setting it alone shows the interpolation.
+        t: f64 => "t",
+        /// Whether the rings show the Euler-angle interpolation at `t` (then the pose is
+        /// `start + t (end - start)` and `angles` waits). Setting `angles` alone clears it.
+        interpolate: bool => "interpolate",
+        /// The camera's yaw and pitch, radians.
+        camera: [f64; 2] => "camera",
+        /// Whether the interpolation plays back and forth (playing alone also shows it).
+        play: bool => "play",
+    }
+}
+
+crate::record! {
+    /// One ring of the gimbal, outer to inner.
+    pub struct GimbalRing {
+        /// `outer`, `middle` or `inner`.
+        name: String => "name",
+        /// The coordinate axis it turns about in its own frame: `X`, `Y` or `Z`.
+        axis: String => "axis",
+        /// The Euler angle that drives it: `a`, `b` or `c`.
+        angle: String => "angle",
+        /// That angle's value, radians in (-pi, pi].
+        value: f64 => "value",
+        /// Its factor of the product `q = q_1 q_2 q_3`: `(cos(theta/2), e sin(theta/2))` for the
+        /// ring's coordinate axis `e`, `[w, x, y, z]`.
+        factor: [f64; 4] => "factor",
+    }
+}
+
+crate::record! {
+    /// What the last turn by a quaternion did.
+    pub struct GimbalTurn {
+        /// The world axis turned about (unit, the lost axis).
+        axis: [f64; 3] => "axis",
+        /// The angle turned, radians.
+        angle: f64 => "angle",
+        /// How far each Euler angle `a`, `b`, `c` had to jump, radians in (-pi, pi].
+        jumps: [f64; 3] => "jumps",
+    }
+}
+
+crate::record! {
+    /// Every number the gimbal-lock scene shows.
+    pub struct GimbalReadouts {
+        /// The pose the rings show, `[a, b, c]` radians in (-pi, pi].
+        angles: [f64; 3] => "angles",
+        /// `q = fromEuler(order, a, b, c)`, `[w, x, y, z]`.
+        q: [f64; 4] => "q",
+        /// `toEuler(q, order)` and its gimbal-lock flag (at the lock the core sets the angle
+        /// applied first to 0).
+        back: [f64; 3] => "back",
+        back_locked: bool => "backLocked",
+        /// `free`, `near` (within 5 degrees) or `locked` (the core's tolerance, 1e-7).
+        lock: String => "lock",
+        /// How far the pose is from the lock, radians in [0, pi/2].
+        lock_distance: f64 => "lockDistance",
+        /// The lock test's number: `cos b` (Tait-Bryan orders) or `sin b` (proper Euler orders).
+        lock_test: f64 => "lockTest",
+        /// Whether the order is a proper Euler order (first axis = last axis).
+        proper: bool => "proper",
+        /// The rings, outer to inner.
+        rings: Vec<GimbalRing> => "rings",
+        /// The world axis each angle's slider turns the cube about (unit).
+        axis_a: [f64; 3] => "axisA",
+        axis_b: [f64; 3] => "axisB",
+        axis_c: [f64; 3] => "axisC",
+        /// The lost axis `n = A x (F_0 B)`.
+        lost_axis: [f64; 3] => "lostAxis",
+        /// The last turn by a quaternion, `null` once the pose was set another way.
+        turn: Option<GimbalTurn> => "turn",
+        /// The interpolation's start and end, radians wrapped into (-pi, pi].
+        start: [f64; 3] => "start",
+        end: [f64; 3] => "end",
+        /// At `t`: the Euler-lerped and the slerped orientation, `[w, x, y, z]`, and the rotation
+        /// angle between them, radians in [0, pi].
+        euler_lerp: [f64; 4] => "eulerLerp",
+        slerp: [f64; 4] => "slerp",
+        gap: f64 => "gap",
+    }
+}
+
+impl crate::scenes::Scene for GimbalScene {
+    type State = GimbalState;
+    type Patch = GimbalPatch;
+    type Readouts = GimbalReadouts;
+
+    fn state(&self) -> GimbalState {
+        GimbalState {
+            euler: self.order.name(),
+            angles: self.angles,
+            start: self.start,
+            end: self.end,
+            t: self.t,
+            interpolate: self.interpolating,
+            camera: self.camera.orbit_angles(),
+            play: self.playing,
+        }
+    }
+
+    /// The order first (it re-expresses the triples, which a patch may then set), then start,
+    /// end, `t` (shows the interpolation), the pose (leaves it), and last the explicit
+    /// `interpolate` and `play`, which win over what the others imply.
+    fn set_state(&mut self, p: GimbalPatch) -> Vec<crate::record::Refusal> {
+        let mut r = crate::scenes::Refusals::default();
+        if let Some(name) = p.euler {
+            r.check("euler", self.set_order(&name));
+        }
+        if let Some(v) = p.start {
+            r.check("start", self.set_start(v));
+        }
+        if let Some(v) = p.end {
+            r.check("end", self.set_end(v));
+        }
+        if let Some(t) = p.t {
+            r.check("t", self.set_t(t));
+        }
+        if let Some(v) = p.angles {
+            r.check("angles", self.set_angles(v));
+        }
+        if let Some(on) = p.interpolate {
+            if on != self.interpolating {
+                self.last_turn = None;
+            }
+            self.interpolating = on;
+        }
+        if let Some([yaw, pitch]) = p.camera {
+            r.check("camera", self.camera.set_orbit(yaw, pitch));
+        }
+        if let Some(play) = p.play {
+            self.playing = play;
+            if play && p.interpolate.is_none() {
+                self.interpolating = true;
+            }
+        }
+        r.into_vec()
+    }
+
+    fn readouts(&self) -> GimbalReadouts {
+        let rings = self.rings();
+        let angles = self.angles();
+        let back = self.angles_back().ok();
+        let axes = self.slider_axes();
+        let t = self.t;
+        let q = |r: MathResult<DQuat>| components(r.unwrap_or(DQuat::IDENTITY));
+        GimbalReadouts {
+            angles,
+            q: components(self.orientation()),
+            back: back.map_or([f64::NAN; 3], |b| b.angles),
+            back_locked: back.is_some_and(|b| b.gimbal_lock),
+            lock: match self.lock() {
+                Lock::Free => "free",
+                Lock::Near => "near",
+                Lock::Locked => "locked",
+            }
+            .to_string(),
+            lock_distance: self.lock_distance(),
+            lock_test: self.lock_test(),
+            proper: self.order.is_proper(),
+            rings: (0..3)
+                .map(|n| {
+                    let value = angles[rings.angle_of[n]];
+                    GimbalRing {
+                        name: RING_NAMES[n].to_string(),
+                        axis: AXIS_NAMES[rings.axes[n]].to_string(),
+                        angle: ANGLE_NAMES[rings.angle_of[n]].to_string(),
+                        value,
+                        factor: components(elementary(rings.axes[n], value)),
+                    }
+                })
+                .collect(),
+            axis_a: axes[0].to_array(),
+            axis_b: axes[1].to_array(),
+            axis_c: axes[2].to_array(),
+            lost_axis: self.lost_axis().to_array(),
+            turn: self.last_turn.map(|turn| GimbalTurn {
+                axis: turn.axis.to_array(),
+                angle: turn.angle,
+                jumps: turn.jumps,
+            }),
+            start: self.start(),
+            end: self.end(),
+            euler_lerp: q(self.euler_orientation_at(t)),
+            slerp: q(self.slerp_at(t)),
+            gap: self.interpolation_gap(t).unwrap_or(f64::NAN),
+        }
+    }
+
+    fn advance(&mut self, dt: f64) -> MathResult<()> {
+        GimbalScene::advance(self, dt)
+    }
+
+    fn frame(&self, view: &crate::picture::Viewport) -> MathResult<Vec<Drawn>> {
+        GimbalScene::frame(self, view.width, view.height, view.emphasis)
+    }
+
+    fn camera_mut(&mut self) -> Option<&mut Camera> {
+        Some(&mut self.camera)
     }
 }
 
