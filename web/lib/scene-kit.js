@@ -8,6 +8,7 @@
 //     presets: [['90° about x', { start: [1, 0, 0, 0], ... }], ...],
 //     readouts: [['Ω', (r, f) => f.angle(r.omega)], ...],
 //     formula: (r, f, state) => ['\\Omega = ...', ...],
+//     playLabels: ['Play interpolation', 'Pause interpolation'],   // optional; default Play, Pause
 //   });
 //
 // and the kit owns the rest: the layout, the canvas and its scene class, the animation loop
@@ -105,6 +106,8 @@ function mountScene(spec, root, settings) {
   scene.setDegrees(unit() === 'deg');
   const showMessage = (message) => setText(ui.message, message);
   const hasPlay = Object.hasOwn(spec.params, 'play');
+  // Optional `playLabels: [play, pause]` (the gimbal scene: "Play interpolation").
+  const [playText, pauseText] = spec.playLabels ?? ['Play', 'Pause'];
   const cleanups = [];
 
   /** Applies `patch` in the core; returns the refusals (`{ name, message }`). */
@@ -122,7 +125,7 @@ function mountScene(spec, root, settings) {
   const controls = (spec.controls ?? []).map((c) => buildControl(c, kit));
   const extra = spec.setup?.(kit) ?? {};
 
-  const play = hasPlay ? button('Pause', () => loop.toggle(), { class: 'primary', 'aria-pressed': 'false' }) : null;
+  const play = hasPlay ? button(pauseText, () => loop.toggle(), { class: 'primary', 'aria-pressed': 'false' }) : null;
   const reset = button('Reset', () => {
     loop.pause();
     apply(SceneClass.defaults());
@@ -176,7 +179,7 @@ function mountScene(spec, root, settings) {
       onChange: (playing) => {
         if (hasPlay) {
           apply({ play: playing });
-          play.textContent = playing ? 'Pause' : 'Play';
+          play.textContent = playing ? pauseText : playText;
           play.setAttribute('aria-pressed', String(!playing));
         }
         if (!playing) refresh();
@@ -191,7 +194,7 @@ function mountScene(spec, root, settings) {
     else {
       loop.pause();
       apply({ play: false });
-      play.textContent = 'Play';
+      play.textContent = playText;
       play.setAttribute('aria-pressed', 'true');
     }
   }
