@@ -23,8 +23,12 @@ let ready = null;
 /** The WASM core, loaded once for every element of the page. */
 const loadCore = () => (ready ??= init().then(() => core));
 
-/** Every attribute name an element reacts to: the scene and every scene's parameters. */
-const OBSERVED = [...new Set(['scene', 'v', ...SCENES.flatMap((s) => Object.keys(paramsOf(s)))])];
+/**
+ * Every attribute name an element reacts to: the scene, the settings and every scene's
+ * parameters. Read by name only (`paramNames` of a kit scene), as the core is not loaded yet:
+ * a kit scene's `params` take their defaults from the core.
+ */
+const OBSERVED = [...new Set(['scene', 'v', ...Object.keys(paramsOf({})), ...SCENES.flatMap((s) => s.paramNames ?? Object.keys(s.params ?? {}))])];
 
 export class QuatPlayground extends HTMLElement {
   static observedAttributes = OBSERVED;

@@ -88,6 +88,8 @@ export function defineScene(spec) {
     id: spec.id,
     title: spec.title,
     summary: spec.summary,
+    /** The link parameters' names, known before the core is loaded (for quat-playground.js). */
+    paramNames: Object.keys(spec.params),
     /** The link parameters with the core's defaults (read once, after the core is loaded). */
     get params() {
       params ??= paramsWithDefaults(spec);
