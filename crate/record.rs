@@ -79,6 +79,8 @@ pub trait Record: Field {
     const NAME: &'static str;
     /// `export interface Name { field: type; ... }`, for the generated `.d.ts`.
     const DECLARATION: &'static str;
+    /// `Name[]`, the TypeScript type of a list of them.
+    const TS_LIST: &'static str;
 }
 
 /// A partial update of a record (every field optional), read field by field from JavaScript.
@@ -157,6 +159,20 @@ impl<T: Field + OptionalTs> Field for Option<T> {
         match value {
             Value::Null => Ok(None),
             other => T::from_value(other).map(Some),
+        }
+    }
+}
+
+/// A list of records (`Name[]` in TypeScript), such as the algebra scene's table of 1, i, j, k.
+impl<T: Record> Field for Vec<T> {
+    const TS: &'static str = T::TS_LIST;
+    fn to_value(&self) -> Value {
+        Value::List(self.iter().map(Field::to_value).collect())
+    }
+    fn from_value(value: Value) -> Result<Vec<T>, String> {
+        match value {
+            Value::List(items) => items.into_iter().map(T::from_value).collect(),
+            other => Err(wrong("a list", &other)),
         }
     }
 }
@@ -330,23 +346,9 @@ macro_rules! record {
             const TS_OR_NULL: &'static str = concat!(stringify!($name), " | null");
         }
 
-        impl $crate::record::Field for Vec<$name> {
-            const TS: &'static str = concat!(stringify!($name), "[]");
-            fn to_value(&self) -> $crate::record::Value {
-                $crate::record::Value::List(self.iter().map($crate::record::Field::to_value).collect())
-            }
-            fn from_value(value: $crate::record::Value) -> Result<Vec<$name>, String> {
-                match value {
-                    $crate::record::Value::List(items) => {
-                        items.into_iter().map($crate::record::Field::from_value).collect()
-                    }
-                    other => Err(format!("expected a list, got {}", other.kind())),
-                }
-            }
-        }
-
         impl $crate::record::Record for $name {
             const NAME: &'static str = stringify!($name);
+            const TS_LIST: &'static str = concat!(stringify!($name), "[]");
             const DECLARATION: &'static str = {
                 const PARTS: &[&str] = &[
                     "export interface ", stringify!($name), " {",
