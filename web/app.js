@@ -87,7 +87,7 @@ function step(delta) {
   if (next && next !== current?.scene) {
     location.hash = next.id;
     route(); // at once, not on the later hashchange event (which then finds the scene mounted)
-    root.querySelector('.scene-title')?.focus({ preventScroll: true });
+    /** @type {HTMLElement | null} */ (root.querySelector('.scene-title'))?.focus({ preventScroll: true });
   }
 }
 

@@ -1,6 +1,6 @@
 // The example course page's own script: it points the iframe at embed.html with this page's
 // origin on the allow-list, and drives it with the playground's postMessage API.
-const frame = document.getElementById('axis-angle-frame');
+const frame = /** @type {HTMLIFrameElement} */ (document.getElementById('axis-angle-frame'));
 const output = document.getElementById('frame-state');
 const src = new URL(frame.dataset.src, location.href);
 src.searchParams.set('origins', location.origin);
@@ -29,7 +29,7 @@ function ask(message) {
   });
 }
 
-for (const button of document.querySelectorAll('[data-angle]')) {
+for (const button of /** @type {NodeListOf<HTMLButtonElement>} */ (document.querySelectorAll('button[data-angle]'))) {
   button.addEventListener('click', async () => {
     const answer = await ask({ type: 'quat-playground:set-state', state: { angle: Number(button.dataset.angle) } });
     output.textContent = `angle = ${answer.state.angle.toFixed(4)} rad`;

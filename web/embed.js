@@ -60,7 +60,8 @@ async function main() {
 
   window.addEventListener('message', (event) => {
     const reply = controlMessage(event, { origins, scene, host });
-    if (reply) event.source?.postMessage(reply, event.origin);
+    // The source of a message to this page is a window (the host).
+    if (reply) /** @type {Window} */ (event.source)?.postMessage(reply, event.origin);
   });
   for (const origin of origins) {
     try {

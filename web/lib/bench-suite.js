@@ -73,8 +73,10 @@ export function makeData(n, seed = 1) {
   return { n, a, b, v, q: unitQuaternion(rand), t: 0.3 };
 }
 
+/** @type {(buf: ArrayLike<number>, i: number) => [number, number, number, number]} */
 const quat = (buf, i) => [buf[4 * i], buf[4 * i + 1], buf[4 * i + 2], buf[4 * i + 3]];
 const vec = (buf, i) => [buf[3 * i], buf[3 * i + 1], buf[3 * i + 2]];
+/** @type {(q: [number, number, number, number]) => [number, number, number, number]} */
 const xyzw = ([w, x, y, z]) => [x, y, z, w];
 const wxyz = (s) => [s[3], s[0], s[1], s[2]];
 /** A column-major 4x4 matrix (gl-matrix, three.js) read row by row. */

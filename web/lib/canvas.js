@@ -55,6 +55,8 @@ export const prefersReducedMotion = () => window.matchMedia('(prefers-reduced-mo
 /**
  * An animation loop: `step(dt)` once per frame while playing (dt in seconds, at most 0.1).
  * Starts paused when the user prefers reduced motion. `onError(message)` stops the loop.
+ * @param {(dt: number) => void} step
+ * @param {{ onError?: (message: string) => void, autoplay?: boolean, onChange?: (playing: boolean) => void }} [options]
  */
 export function animationLoop(step, { onError = () => {}, autoplay = true, onChange = () => {} } = {}) {
   const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)');
@@ -108,7 +110,12 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
   return loop;
 }
 
-/** Pointer drags on `element`: `onDrag(dx, dy, event)` in CSS pixels; returns a remover. */
+/**
+ * Pointer drags on `element`: `onDrag(dx, dy, event)` in CSS pixels; returns a remover.
+ * @param {HTMLElement} element
+ * @param {(dx: number, dy: number, event: PointerEvent) => void} onDragMove
+ * @param {{ onStart?: (event: PointerEvent) => void, onEnd?: (event: PointerEvent) => void }} [options]
+ */
 export function onDrag(element, onDragMove, { onStart = () => {}, onEnd = () => {} } = {}) {
   let drag = null;
   const down = (e) => {

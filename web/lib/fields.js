@@ -10,6 +10,8 @@ let nextId = 0;
  *   shown beside the field (the caller keeps its last good state).
  * - Empty, letters, NaN or a value that overflows (1e400) are refused with a message.
  * Returns `{ element, input, set(value), error(message) }`.
+ * @param {{ label: string, value?: number, step?: number | 'any', min?: number, max?: number,
+ *   unit?: string, onValue?: (v: number) => void, name?: string }} options
  */
 export function numberField({ label, value = 0, step = 'any', min, max, unit = '', onValue, name }) {
   const id = `field-${name ?? 'n'}-${++nextId}`;

@@ -15,6 +15,9 @@ const CHANGE_EVENTS = ['input', 'change', 'click', 'pointerup', 'keyup'];
  *   values, which are also shown, as plain text, at the top of the scene.
  * - `onChange(link)` runs (debounced) after the state changed, e.g. to update the address.
  * - `share`: `{ base }` (the playground's folder URL), to add "Copy link" and "Copy embed code".
+ * @param {HTMLElement} root
+ * @param {any} scene
+ * @param {{ core?: any, settings: any, onChange?: (link: string) => void, share?: { base: string } | null }} options
  */
 export function hostScene(root, scene, { core, settings, onChange = () => {}, share = null }) {
   const instance = scene.mount(root, { core, settings });

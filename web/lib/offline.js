@@ -14,6 +14,7 @@ const NOTICE_CLASS = 'offline-notice';
 
 /** The notice element (created on first use), at the end of <body>. */
 function noticeElement() {
+  /** @type {HTMLElement | null} */
   let notice = document.querySelector(`.${NOTICE_CLASS}`);
   if (!notice) {
     notice = document.createElement('div');
@@ -37,6 +38,7 @@ function noticeElement() {
 function show(lines, onReload) {
   const notice = noticeElement();
   const text = notice.querySelector('.offline-text');
+  /** @type {HTMLButtonElement} */
   const button = notice.querySelector('.offline-reload');
   text.textContent = lines.join(' ');
   button.hidden = !onReload;
@@ -95,6 +97,7 @@ export function startOffline({ swUrl = new URL('sw.js', document.baseURI).href }
       const wb = new Workbox(swUrl);
       wb.addEventListener('waiting', () => {
         state.update = () => {
+          /** @type {HTMLButtonElement | null} */
           const button = document.querySelector(`.${NOTICE_CLASS} .offline-reload`);
           if (button) button.disabled = true;
           wb.messageSkipWaiting();

@@ -88,7 +88,39 @@ export const control = {
   custom: (build) => ({ type: 'custom', build }),
 };
 
-/** Turns a declaration into the scene module the shell mounts (see scenes/index.js). */
+/** @typedef {typeof import('../pkg/quaternion_playground.js')} Core */
+/**
+ * The names of the core's scene classes (those with a static `defaults()`).
+ * @typedef {{ [K in keyof Core]: Core[K] extends { defaults(): any } ? K : never }[keyof Core]} SceneClassName
+ */
+/**
+ * @template {SceneClassName} C
+ * @typedef {InstanceType<Core[C]>} SceneOf
+ */
+/**
+ * A scene's declaration, typed by its core class: `state` and `r` (the readouts) in the
+ * callbacks have the types the core's records generate (web/pkg/quaternion_playground.d.ts).
+ * @template {SceneClassName} C
+ * @typedef {{
+ *   id: string, title: string, heading?: string, summary?: string, intro?: string, canvasLabel?: string,
+ *   coreClass: C,
+ *   params: { [name in keyof ReturnType<SceneOf<C>['state']>]: any },
+ *   controls?: any[],
+ *   presets?: [string, Partial<ReturnType<SceneOf<C>['state']>> | ((kit: any) => Partial<ReturnType<SceneOf<C>['state']>>), any?][],
+ *   readouts?: [string, (r: ReturnType<SceneOf<C>['readouts']>, f: ReturnType<typeof createFormat>, state: ReturnType<SceneOf<C>['state']>) => string][],
+ *   formula?: (r: ReturnType<SceneOf<C>['readouts']>, f: ReturnType<typeof createFormat>, state: ReturnType<SceneOf<C>['state']>) => string[],
+ *   drag?: false | ((kit: any, dx: number, dy: number, event?: PointerEvent) => any),
+ *   dragStart?: (kit: any, event: PointerEvent) => any,
+ *   setup?: (kit: any) => any,
+ *   playLabels?: [string, string],
+ * }} SceneSpec
+ */
+
+/**
+ * Turns a declaration into the scene module the shell mounts (see scenes/index.js).
+ * @template {SceneClassName} C
+ * @param {SceneSpec<C>} spec
+ */
 export function defineScene(spec) {
   let params = null;
   return {

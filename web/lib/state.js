@@ -44,6 +44,8 @@ function parseNumber(text, name) {
 /**
  * A number parameter. `min`/`max` bound it; `integer` asks for a whole number.
  * Example: `number(0.3, { min: 0, max: 1 })`.
+ * @param {any} fallback
+ * @param {{ min?: number, max?: number, integer?: boolean, label?: string }} [options]
  */
 export function number(fallback, { min = -Infinity, max = Infinity, integer = false, label } = {}) {
   return {
@@ -71,6 +73,9 @@ export function number(fallback, { min = -Infinity, max = Infinity, integer = fa
  * only the first three (an axis followed by an angle). A `fallback` of null means "the
  * scene's own default" (a camera), and is left out of links.
  * Example: `numbers(4, [1, 0, 0, 0], { nonzero: true })`.
+ * @param {number} n
+ * @param {any} fallback
+ * @param {{ min?: number, max?: number, nonzero?: boolean, nonzeroFirst?: number, label?: string }} [options]
  */
 export function numbers(n, fallback, { min = -1e6, max = 1e6, nonzero = false, nonzeroFirst, label } = {}) {
   return {
@@ -102,7 +107,12 @@ export function numbers(n, fallback, { min = -1e6, max = 1e6, nonzero = false, n
   };
 }
 
-/** One of a few words. Example: `choice(['wxyz', 'xyzw'], 'wxyz')`. */
+/**
+ * One of a few words. Example: `choice(['wxyz', 'xyzw'], 'wxyz')`.
+ * @param {string[]} values
+ * @param {any} fallback
+ * @param {{ label?: string }} [options]
+ */
 export function choice(values, fallback, { label } = {}) {
   return {
     kind: 'choice',
@@ -123,6 +133,8 @@ export function choice(values, fallback, { label } = {}) {
  * Free text (a typed expression), at most `maxLength` characters, one line unless `multiline`;
  * control characters other than line breaks and tabs are refused. Shown only as text, never as
  * HTML. Example: `text('p * q\\n2i', { maxLength: 2000, multiline: true })`.
+ * @param {any} fallback
+ * @param {{ maxLength?: number, multiline?: boolean, label?: string }} [options]
  */
 export function text(fallback, { maxLength = MAX_VALUE_LENGTH, multiline = false, label } = {}) {
   return {
@@ -141,7 +153,11 @@ export function text(fallback, { maxLength = MAX_VALUE_LENGTH, multiline = false
   };
 }
 
-/** On or off: `1`/`0` (also `true`/`false`). */
+/**
+ * On or off: `1`/`0` (also `true`/`false`).
+ * @param {any} fallback
+ * @param {{ label?: string }} [options]
+ */
 export function flag(fallback, { label } = {}) {
   return {
     kind: 'flag',

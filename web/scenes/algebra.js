@@ -10,7 +10,10 @@ import { editors, panels } from './algebra.parts.js';
 /** Any finite component is accepted by the link; the core refuses a product that overflows. */
 const ANY_FINITE = { min: -Number.MAX_VALUE, max: Number.MAX_VALUE };
 
-/** A preset's state comes from the core (some are relative: q = p, q to -q). */
+/**
+ * A preset's state comes from the core (some are relative: q = p, q to -q).
+ * @type {(name: string, label: string) => [string, (kit: any) => any, object]}
+ */
 const preset = (name, label) => [label, ({ scene }) => scene.presetState(name), { 'data-preset': name }];
 
 export default defineScene({

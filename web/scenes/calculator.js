@@ -43,10 +43,10 @@ function resultTex(f, d, r) {
 }
 
 function axisAngleText(f, d, r, q) {
-  const norm = Math.hypot(...q);
+  const norm = Math.hypot(q[0], q[1], q[2], q[3]);
   if (r.kind === 'vector') return 'a vector, not a rotation';
   if (Math.abs(norm - 1) > 1e-9) return `not a unit quaternion (|q| = ${f.number(norm, d)}): no rotation`;
-  const quaternion = new core.Quaternion(...q);
+  const quaternion = new core.Quaternion(q[0], q[1], q[2], q[3]);
   try {
     const [ax, ay, az, angle] = quaternion.toAxisAngle();
     if (angle === 0) return 'the identity: no rotation (angle 0)';

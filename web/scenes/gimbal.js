@@ -11,6 +11,7 @@ const deg = (d) => (d * Math.PI) / 180;
 const TURN = deg(10);
 
 /** The Euler orders of the select, grouped as glam names them ("...Ex" = extrinsic). */
+/** @type {[string, string[]][]} */
 const ORDER_GROUPS = [
   ['Tait-Bryan, intrinsic', ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX']],
   ['Tait-Bryan, extrinsic', ['XYZEx', 'XZYEx', 'YXZEx', 'YZXEx', 'ZXYEx', 'ZYXEx']],
@@ -176,7 +177,7 @@ export default defineScene({
     ['gimbal lock', lockText],
     ['q = fromEuler', (r, f) => `${f.orderLabel()} = ${f.quaternion(r.q)}`],
     ['toEuler(q)', backText],
-    ...ANGLE_NAMES.map((n, i) => [`${n} turns about`, axisText(i)]),
+    ...ANGLE_NAMES.map((n, i) => /** @type {[string, (r: any, f: any) => string]} */ ([`${n} turns about`, axisText(i)])),
     ['lost axis n', (r, f) => f.vector(r.lostAxis)],
     ['quaternion turn', turnText],
     ['start (a, b, c)', (r, f) => triple(r.start, f)],
