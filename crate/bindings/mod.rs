@@ -21,7 +21,7 @@ pub mod axis_angle;
 pub mod batch;
 pub mod benchmark;
 mod calculator;
-pub mod complex_plane;
+pub mod complex;
 pub mod conventions;
 pub mod gimbal;
 pub mod js;
@@ -42,7 +42,7 @@ pub use batch::{
 };
 pub use benchmark::BenchmarkScene;
 pub use calculator::{calculator_functions, evaluate};
-pub use complex_plane::ComplexPlaneScene;
+pub use complex::ComplexScene;
 pub use conventions::ConventionsScene;
 pub use gimbal::GimbalScene;
 pub use pros_cons::ProsConsScene;

@@ -9,7 +9,7 @@
 pub mod algebra;
 pub mod axis_angle;
 pub mod benchmark;
-pub mod complex_plane;
+pub mod complex;
 pub mod conventions;
 pub mod gimbal;
 pub mod pros_cons;

@@ -1,4 +1,4 @@
-//! Scene 1, complex numbers: the complex plane with two draggable points `z1` and `z2`, their
+//! The complex-numbers scene (`complex`): the complex plane with two draggable points `z1` and `z2`, their
 //! sum (with the parallelogram), difference, product, quotient and the conjugate `z1*`, each an
 //! arrow from the origin; the arcs that show the angles adding in the product; and
 //! "multiply `z1` by `i`", a quarter turn.
@@ -138,39 +138,10 @@ impl Operation {
     }
 }
 
-/// The classic cases of the lecture.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Preset {
-    /// `z1 = z2 = i`: `i i = -1`, a quarter turn twice.
-    ITimesI,
-    /// `(1 + 2i)(3 + 4i) = -5 + 10i`.
-    TextbookProduct,
-    /// `z2 = cos 60deg + i sin 60deg`, a unit complex number: `z1 z2` is `z1` turned by 60
-    /// degrees, with the same length.
-    UnitRotation,
-    /// `z2 = 0`: the quotient is undefined, every other result still shows.
-    ZeroDivisor,
-    /// The starting state.
-    Reset,
-}
-
-impl Preset {
-    /// `"i-times-i"`, `"textbook-product"`, `"unit-rotation"`, `"zero-divisor"` or `"reset"`.
-    pub fn parse(name: &str) -> Option<Preset> {
-        match name {
-            "i-times-i" => Some(Preset::ITimesI),
-            "textbook-product" => Some(Preset::TextbookProduct),
-            "unit-rotation" => Some(Preset::UnitRotation),
-            "zero-divisor" => Some(Preset::ZeroDivisor),
-            "reset" => Some(Preset::Reset),
-            _ => None,
-        }
-    }
-}
-
-/// Every number the scene shows, computed with the core's [`Complex`].
+/// Every number the scene shows, computed with the core's [`Complex`] (the page reads them as
+/// [`ComplexReadouts`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Readouts {
+pub struct Values {
     pub z1: Complex,
     pub z2: Complex,
     /// `(a + c) + (b + d)i`.
@@ -204,6 +175,8 @@ pub struct Readouts {
     pub abs1_squared: f64,
     /// How many times `z1` was multiplied by `i` since it was last set.
     pub turns: u32,
+    /// `z1` before those turns, `z1 (-i)^turns` (`None` without turns).
+    pub before: Option<Complex>,
     /// `i^turns`.
     pub i_power: Complex,
     /// The angle of all those quarter turns, `turns pi/2` radians.
@@ -212,28 +185,33 @@ pub struct Readouts {
 
 /// The state of the complex-plane scene.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ComplexPlane {
+pub struct ComplexScene {
     z1: Complex,
     z2: Complex,
     shown: [bool; 5],
     selected: Point,
     extent: f64,
+    /// How many times `z1` was multiplied by `i` since it was last set (`z1` is after them).
     turns: u32,
-    before_turns: Option<Complex>,
 }
 
-impl Default for ComplexPlane {
+/// The most quarter turns a state holds (a link replays no more).
+pub const MAX_TURNS: u32 = 10_000;
+
+/// The point names of a state's `selected`.
+const POINT_NAMES: [&str; 2] = ["z1", "z2"];
+
+impl Default for ComplexScene {
     /// `z1 = 2 + i`, `z2 = -1 + i`, every result shown, `z1` selected: the results land in
     /// different quadrants, so no two labels overlap.
-    fn default() -> ComplexPlane {
-        let mut scene = ComplexPlane {
+    fn default() -> ComplexScene {
+        let mut scene = ComplexScene {
             z1: Complex::new(2.0, 1.0),
             z2: Complex::new(-1.0, 1.0),
             shown: [true; 5],
             selected: Point::Z1,
             extent: 3.0,
             turns: 0,
-            before_turns: None,
         };
         scene.fit_view();
         scene
@@ -244,6 +222,16 @@ fn finite_complex(what: &str, z: Complex) -> MathResult<Complex> {
     finite(what, z.re)?;
     finite(what, z.im)?;
     Ok(z)
+}
+
+/// `z (-i)^turns`: the point that `turns` quarter turns by `i` took to `z` (exact: each turn
+/// back is a swap and a sign).
+pub fn turn_back(z: Complex, turns: u32) -> Complex {
+    let mut z = z;
+    for _ in 0..turns % 4 {
+        z = Complex::new(z.im, -z.re);
+    }
+    z
 }
 
 /// The smallest of `1, 1.5, 2, 3, 4, 6, 8` times a power of ten that is at least `value`.
@@ -269,10 +257,10 @@ fn nice_at_most(value: f64) -> f64 {
     power
 }
 
-impl ComplexPlane {
+impl ComplexScene {
     /// The starting state (see `Default`).
-    pub fn new() -> ComplexPlane {
-        ComplexPlane::default()
+    pub fn new() -> ComplexScene {
+        ComplexScene::default()
     }
 
     /// The point `which`.
@@ -284,7 +272,7 @@ impl ComplexPlane {
     }
 
     /// The readouts of `z1` and `z2` as they would be, rejecting any that is not finite.
-    fn readouts_of(z1: Complex, z2: Complex, turns: u32) -> MathResult<Readouts> {
+    fn values_of(z1: Complex, z2: Complex, turns: u32) -> MathResult<Values> {
         let (a, b, c, d) = (z1.re, z1.im, z2.re, z2.im);
         let quotient = z1
             .div(z2)
@@ -297,7 +285,7 @@ impl ComplexPlane {
         for _ in 0..turns % 4 {
             i_power = i_power.mul(Complex::I);
         }
-        let readouts = Readouts {
+        let values = Values {
             z1,
             z2,
             sum: finite_complex("the sum z1 + z2 of these inputs", z1.add(z2))?,
@@ -326,25 +314,26 @@ impl ComplexPlane {
             )?,
             abs1_squared: finite("|z1|^2 of these inputs", polar1.0 * polar1.0)?,
             turns,
+            before: (turns > 0).then(|| turn_back(z1, turns)),
             i_power,
             turn_angle: f64::from(turns) * FRAC_PI_2,
         };
         // The terms of the formulas overflow before the results do only in corner cases;
         // the formula shows them, so they must be numbers too.
-        for term in readouts.terms {
+        for term in values.terms {
             finite(
                 "a term of the product or quotient formula for these inputs",
                 term,
             )?;
         }
-        Ok(readouts)
+        Ok(values)
     }
 
     /// Every number the scene shows.
-    pub fn readouts(&self) -> Readouts {
+    pub fn values(&self) -> Values {
         // The state was validated when it was set, so this cannot fail; the fallback keeps the
         // signature simple without a panic.
-        ComplexPlane::readouts_of(self.z1, self.z2, self.turns).unwrap_or_else(|_| Readouts {
+        ComplexScene::values_of(self.z1, self.z2, self.turns).unwrap_or_else(|_| Values {
             z1: self.z1,
             z2: self.z2,
             sum: Complex::ZERO,
@@ -362,6 +351,7 @@ impl ComplexPlane {
             z1_z1_conjugate: Complex::ZERO,
             abs1_squared: 0.0,
             turns: self.turns,
+            before: None,
             i_power: Complex::ONE,
             turn_angle: 0.0,
         })
@@ -379,12 +369,11 @@ impl ComplexPlane {
             Point::Z1 => (z, self.z2),
             Point::Z2 => (self.z1, z),
         };
-        ComplexPlane::readouts_of(z1, z2, 0)?;
+        ComplexScene::values_of(z1, z2, 0)?;
         self.z1 = z1;
         self.z2 = z2;
         if which == Point::Z1 {
             self.turns = 0;
-            self.before_turns = None;
         }
         Ok(())
     }
@@ -421,24 +410,23 @@ impl ComplexPlane {
     }
 
     /// `z1 <- z1 i`: a quarter turn counter-clockwise (`i = cos 90deg + i sin 90deg`, length 1).
-    /// Twice gives `z1 i^2 = -z1`, a half turn. The scene remembers `z1` before the first turn.
+    /// Twice gives `z1 i^2 = -z1`, a half turn. The state counts the turns (`turns`), so `z1`
+    /// before the first one is `z1 (-i)^turns`.
     ///
     /// Errors: none in practice (a quarter turn keeps every length); on error nothing changes.
     pub fn multiply_z1_by_i(&mut self) -> MathResult<()> {
-        let before = self.before_turns.unwrap_or(self.z1);
         let turns = self.turns.saturating_add(1);
         let z1 = self.z1.mul(Complex::I);
-        ComplexPlane::readouts_of(z1, self.z2, turns)?;
+        ComplexScene::values_of(z1, self.z2, turns)?;
         self.z1 = z1;
         self.turns = turns;
-        self.before_turns = Some(before);
         self.fit_view();
         Ok(())
     }
 
-    /// `z1` before the first of the current run of multiplications by `i`.
+    /// `z1` before the first of the current run of multiplications by `i`: `z1 (-i)^turns`.
     pub fn before_turns(&self) -> Option<Complex> {
-        self.before_turns
+        (self.turns > 0).then(|| turn_back(self.z1, self.turns))
     }
 
     /// The distance in plane units from the centre of the canvas to its nearer edge.
@@ -460,9 +448,9 @@ impl ComplexPlane {
     /// Zooms so that `z1`, `z2` and every shown result fit with room for their labels: the
     /// smallest of 1.5, 2, 3, 4, 6, 8, 10, 15, ... that is at least `1.25 max(|re|, |im|)`.
     pub fn fit_view(&mut self) {
-        let r = self.readouts();
+        let r = self.values();
         let mut points = vec![self.z1, self.z2];
-        if let Some(before) = self.before_turns {
+        if let Some(before) = r.before {
             points.push(before);
         }
         for (result, z) in [
@@ -586,41 +574,6 @@ impl ComplexPlane {
         Ok(())
     }
 
-    /// Applies one of the lecture's classic cases.
-    pub fn apply(&mut self, preset: Preset) {
-        let only_product = |scene: &mut ComplexPlane| {
-            for result in Operation::ALL {
-                scene.shown[result.index()] = result == Operation::Product;
-            }
-        };
-        let (z1, z2) = match preset {
-            Preset::Reset => {
-                *self = ComplexPlane::default();
-                return;
-            }
-            Preset::ITimesI => {
-                only_product(self);
-                (Complex::I, Complex::I)
-            }
-            Preset::TextbookProduct => {
-                self.shown = [true; 5];
-                (Complex::new(1.0, 2.0), Complex::new(3.0, 4.0))
-            }
-            Preset::UnitRotation => {
-                only_product(self);
-                (Complex::new(2.0, 0.5), Complex::from_polar(1.0, PI / 3.0))
-            }
-            Preset::ZeroDivisor => {
-                self.shown = [true; 5];
-                (self.z1, Complex::ZERO)
-            }
-        };
-        // These values are small and finite, so `put` cannot fail.
-        let _ = self.put(Point::Z1, z1);
-        let _ = self.put(Point::Z2, z2);
-        self.fit_view();
-    }
-
     /// The shapes of one frame on a `width` x `height` canvas (CSS pixels), sorted far to near:
     /// the grid, the Re and Im axes with their numbers, the unit circle, the shown results as
     /// labelled arrows from the origin (the dashed parallelogram of the sum, the dashed
@@ -646,7 +599,7 @@ impl ComplexPlane {
             height,
             e: emphasis,
         };
-        let r = self.readouts();
+        let r = self.values();
         let screen = |z: Complex| self.to_screen(z, width, height);
         let origin = screen(Complex::ZERO);
         self.grid(&mut pen, origin);
@@ -769,7 +722,7 @@ impl ComplexPlane {
                 Operation::Product.label(),
             );
         }
-        if let Some(before) = self.before_turns {
+        if let Some(before) = r.before {
             let b = screen(before);
             pen.out.push(Drawn {
                 depth: 5.0,
@@ -919,6 +872,207 @@ impl ComplexPlane {
             Align::Left,
             15.0,
         );
+    }
+}
+
+crate::record! {
+    /// The complex-numbers scene's state as given: the link's parameters (README, "Links").
+    pub struct ComplexState, patch ComplexPatch {
+        /// `z1` as `[re, im]`, as shown (after its turns by `i`).
+        z1: [f64; 2] => "z1",
+        /// `z2` as `[re, im]`.
+        z2: [f64; 2] => "z2",
+        /// How often "Multiply z1 by i" was pressed since `z1` was last set (0 to 10000): `z1`
+        /// before them is `z1 (-i)^turns`. Setting `z1` without `turns` starts afresh at 0.
+        turns: f64 => "turns",
+        /// The point the arrow keys move: `z1` or `z2`.
+        selected: String => "selected",
+        /// Whether each result is drawn.
+        sum: bool => "sum",
+        difference: bool => "difference",
+        product: bool => "product",
+        quotient: bool => "quotient",
+        conjugate: bool => "conjugate",
+    }
+}
+
+crate::record! {
+    /// The terms of the product and quotient formulas of `z1 = a + bi`, `z2 = c + di`.
+    pub struct ComplexTerms {
+        ac: f64 => "ac",
+        bd: f64 => "bd",
+        ad: f64 => "ad",
+        bc: f64 => "bc",
+        /// `c^2 + d^2`, the quotient's denominator.
+        denominator: f64 => "denominator",
+        /// `ac + bd`, the numerator of the quotient's real part.
+        real_top: f64 => "realTop",
+        /// `bc - ad`, the numerator of its imaginary part.
+        imag_top: f64 => "imagTop",
+    }
+}
+
+crate::record! {
+    /// Every number the complex-numbers scene shows: complex numbers as `[re, im]`, polar forms
+    /// as `[r, theta]` (radians, theta in (-pi, pi], 0 for the zero vector).
+    pub struct ComplexReadouts {
+        z1: [f64; 2] => "z1",
+        z2: [f64; 2] => "z2",
+        sum: [f64; 2] => "sum",
+        difference: [f64; 2] => "difference",
+        product: [f64; 2] => "product",
+        /// `z1 / z2`, `null` when undefined (then `quotientError` says why).
+        quotient: Option<[f64; 2]> => "quotient",
+        quotient_error: Option<String> => "quotientError",
+        conjugate: [f64; 2] => "conjugate",
+        terms: ComplexTerms => "terms",
+        polar1: [f64; 2] => "polar1",
+        polar2: [f64; 2] => "polar2",
+        polar_product: [f64; 2] => "polarProduct",
+        /// `theta1 + theta2`, not reduced: it can differ from `arg(z1 z2)` by `2 pi`.
+        theta_sum: f64 => "thetaSum",
+        /// `r1 r2 = |z1 z2|`.
+        r1_r2: f64 => "r1r2",
+        /// `i^2 = (0, 1)(0, 1)`.
+        i_squared: [f64; 2] => "iSquared",
+        /// `z1 z1*`, a real number, and `|z1|^2`.
+        z1_z1_conjugate: [f64; 2] => "z1z1Conjugate",
+        abs1_squared: f64 => "abs1Squared",
+        /// The turns by `i`, `i^turns`, the angle `turns pi/2` and `z1` before them (`null`
+        /// without turns).
+        turns: f64 => "turns",
+        i_power: [f64; 2] => "iPower",
+        turn_angle: f64 => "turnAngle",
+        before: Option<[f64; 2]> => "before",
+        /// The view: plane units from the centre to the nearer edge, and the grid step.
+        extent: f64 => "extent",
+        grid_step: f64 => "gridStep",
+    }
+}
+
+fn pair(z: Complex) -> [f64; 2] {
+    [z.re, z.im]
+}
+
+impl ComplexScene {
+    fn set_point(&mut self, which: Point, [re, im]: [f64; 2]) -> MathResult<()> {
+        self.put(which, Complex::new(re, im))
+    }
+
+    fn set_turns(&mut self, turns: f64) -> Result<(), String> {
+        if !(turns.is_finite()
+            && turns.fract() == 0.0
+            && (0.0..=f64::from(MAX_TURNS)).contains(&turns))
+        {
+            return Err(format!(
+                "turns must be a whole number from 0 to {MAX_TURNS}, not {turns}"
+            ));
+        }
+        // Lossless: a whole number in 0..=MAX_TURNS.
+        self.turns = turns as u32;
+        Ok(())
+    }
+}
+
+impl crate::scenes::Scene for ComplexScene {
+    type State = ComplexState;
+    type Patch = ComplexPatch;
+    type Readouts = ComplexReadouts;
+
+    fn state(&self) -> ComplexState {
+        let shown = |o: Operation| self.shown(o);
+        ComplexState {
+            z1: pair(self.z1),
+            z2: pair(self.z2),
+            turns: f64::from(self.turns),
+            selected: POINT_NAMES[self.selected.number() as usize - 1].to_string(),
+            sum: shown(Operation::Sum),
+            difference: shown(Operation::Difference),
+            product: shown(Operation::Product),
+            quotient: shown(Operation::Quotient),
+            conjugate: shown(Operation::Conjugate),
+        }
+    }
+
+    /// `z1` and `z2` are checked in that order (each with the other as it is then); `turns`
+    /// applies to the `z1` after that. The view then fits what is shown.
+    fn set_state(&mut self, p: ComplexPatch) -> Vec<crate::record::Refusal> {
+        use crate::scenes::{choice_index, Refusals};
+        let mut r = Refusals::default();
+        if let Some(z) = p.z1 {
+            r.check("z1", self.set_point(Point::Z1, z));
+        }
+        if let Some(z) = p.z2 {
+            r.check("z2", self.set_point(Point::Z2, z));
+        }
+        if let Some(turns) = p.turns {
+            if let Err(e) = self.set_turns(turns) {
+                r.say("turns", e);
+            }
+        }
+        if let Some(name) = p.selected {
+            match choice_index("the selected point", &POINT_NAMES, &name) {
+                Ok(0) => self.selected = Point::Z1,
+                Ok(_) => self.selected = Point::Z2,
+                Err(e) => r.say("selected", e),
+            }
+        }
+        for (operation, shown) in [
+            (Operation::Sum, p.sum),
+            (Operation::Difference, p.difference),
+            (Operation::Product, p.product),
+            (Operation::Quotient, p.quotient),
+            (Operation::Conjugate, p.conjugate),
+        ] {
+            if let Some(shown) = shown {
+                self.shown[operation.index()] = shown;
+            }
+        }
+        self.fit_view();
+        r.into_vec()
+    }
+
+    fn readouts(&self) -> ComplexReadouts {
+        let v = self.values();
+        let [ac, bd, ad, bc, denominator, real_top, imag_top] = v.terms;
+        let polar = |(r, theta): (f64, f64)| [r, theta];
+        ComplexReadouts {
+            z1: pair(v.z1),
+            z2: pair(v.z2),
+            sum: pair(v.sum),
+            difference: pair(v.difference),
+            product: pair(v.product),
+            quotient: v.quotient.as_ref().ok().map(|q| pair(*q)),
+            quotient_error: v.quotient.as_ref().err().map(|e| e.to_string()),
+            conjugate: pair(v.conjugate),
+            terms: ComplexTerms {
+                ac,
+                bd,
+                ad,
+                bc,
+                denominator,
+                real_top,
+                imag_top,
+            },
+            polar1: polar(v.polar1),
+            polar2: polar(v.polar2),
+            polar_product: polar(v.polar_product),
+            theta_sum: v.theta_sum,
+            r1_r2: v.r1_r2,
+            i_squared: pair(v.i_squared),
+            z1_z1_conjugate: pair(v.z1_z1_conjugate),
+            abs1_squared: v.abs1_squared,
+            turns: f64::from(v.turns),
+            i_power: pair(v.i_power),
+            turn_angle: v.turn_angle,
+            before: v.before.map(pair),
+            extent: self.extent,
+            grid_step: self.grid_step(),
+        }
+    }
+
+    fn frame(&self, view: &crate::picture::Viewport) -> MathResult<Vec<Drawn>> {
+        ComplexScene::frame(self, view.width, view.height, view.emphasis)
     }
 }
 

@@ -1,7 +1,8 @@
-//! Scene 1, complex numbers: the lecture's four operations and the conjugate on two points of
+//! The complex-numbers scene (`complex`): the lecture's four operations and the conjugate on two points of
 //! the complex plane, multiplication as rotation (the lengths multiply, the angles add), the
 //! quarter turn by i, the undefined quotient by 0, dragging and the keyboard, and the shapes of
-//! a frame; in Chromium also the real pixels of the scene class.
+//! a frame; the scene contract (the state as given, refusals, named readouts); in Chromium also
+//! the real pixels of the scene class, driven through plain JS objects.
 //!
 //! Expected values are derived by hand from the lecture's formulas (each derivation is written
 //! beside it) or come from glam's `DVec2` as an independent oracle (`a.rotate(b)` is the complex
@@ -15,11 +16,49 @@ use common::*;
 use glam::DVec2;
 use quaternion_playground::complex::Complex;
 use quaternion_playground::picture::Shape;
-use quaternion_playground::scenes::complex_plane::*;
+use quaternion_playground::scenes::complex::*;
+use quaternion_playground::scenes::Scene;
 use quaternion_playground::MathError;
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
+
+/// The page's presets (web/scenes/complex.js), as patches.
+fn preset(name: &str) -> ComplexPatch {
+    let only_product = |z1: [f64; 2], z2: [f64; 2]| ComplexPatch {
+        z1: Some(z1),
+        z2: Some(z2),
+        sum: Some(false),
+        difference: Some(false),
+        product: Some(true),
+        quotient: Some(false),
+        conjugate: Some(false),
+        ..Default::default()
+    };
+    let all = |z1: Option<[f64; 2]>, z2: [f64; 2]| ComplexPatch {
+        z1,
+        z2: Some(z2),
+        sum: Some(true),
+        difference: Some(true),
+        product: Some(true),
+        quotient: Some(true),
+        conjugate: Some(true),
+        ..Default::default()
+    };
+    match name {
+        "i-times-i" => only_product([0.0, 1.0], [0.0, 1.0]),
+        "textbook-product" => all(Some([1.0, 2.0]), [3.0, 4.0]),
+        "unit-rotation" => only_product([2.0, 0.5], [(PI / 3.0).cos(), (PI / 3.0).sin()]),
+        "zero-divisor" => all(None, [0.0, 0.0]),
+        _ => panic!("no preset {name}"),
+    }
+}
+
+#[track_caller]
+fn apply(scene: &mut ComplexScene, patch: ComplexPatch) {
+    let refused = scene.set_state(patch);
+    assert!(refused.is_empty(), "{refused:?}");
+}
 
 const W: f64 = 400.0;
 const H: f64 = 300.0;
@@ -31,7 +70,7 @@ fn assert_complex(what: &str, actual: Complex, expected: [f64; 2], tol: f64) {
 
 /// `(start, end)` of every arc drawn, as the sweep in plane angles (counter-clockwise
 /// positive) and the radius.
-fn arcs(scene: &ComplexPlane) -> Vec<(f64, f64)> {
+fn arcs(scene: &ComplexScene) -> Vec<(f64, f64)> {
     scene
         .frame(W, H, 1.0)
         .expect("a valid viewport")
@@ -59,7 +98,7 @@ fn angle_between(a: f64, b: f64) -> f64 {
 #[wasm_bindgen_test(unsupported = test)]
 fn sum_difference_product_quotient_and_conjugate_follow_the_lecture_formulas() {
     // The start: z1 = a + bi = 2 + i, z2 = c + di = -1 + i.
-    let r = ComplexPlane::new().readouts();
+    let r = ComplexScene::new().values();
     assert_complex("z1", r.z1, [2.0, 1.0], 0.0);
     assert_complex("z2", r.z2, [-1.0, 1.0], 0.0);
     // (a + c) + (b + d)i = (2 - 1) + (1 + 1)i = 1 + 2i
@@ -85,9 +124,9 @@ fn sum_difference_product_quotient_and_conjugate_follow_the_lecture_formulas() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_textbook_product_one_plus_two_i_times_three_plus_four_i_is_minus_five_plus_ten_i() {
-    let mut scene = ComplexPlane::new();
-    scene.apply(Preset::parse("textbook-product").expect("a preset"));
-    let r = scene.readouts();
+    let mut scene = ComplexScene::new();
+    apply(&mut scene, preset("textbook-product"));
+    let r = scene.values();
     // (1 + 2i)(3 + 4i) = (3 - 8) + (4 + 6)i = -5 + 10i
     assert_complex("(1 + 2i)(3 + 4i)", r.product, [-5.0, 10.0], 0.0);
     // (3 + 8)/25 + (6 - 4)/25 i = 0.44 + 0.08i
@@ -100,9 +139,9 @@ fn the_textbook_product_one_plus_two_i_times_three_plus_four_i_is_minus_five_plu
 
 #[wasm_bindgen_test(unsupported = test)]
 fn i_times_i_is_minus_one() {
-    let mut scene = ComplexPlane::new();
-    scene.apply(Preset::ITimesI);
-    let r = scene.readouts();
+    let mut scene = ComplexScene::new();
+    apply(&mut scene, preset("i-times-i"));
+    let r = scene.values();
     // i^2 = (0, 1)(0, 1) = (0 - 1, 0 + 0) = (-1, 0) = -1
     assert_complex("i i", r.product, [-1.0, 0.0], 0.0);
     assert_complex("i^2", r.i_squared, [-1.0, 0.0], 0.0);
@@ -117,10 +156,10 @@ fn i_times_i_is_minus_one() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn multiplying_z1_by_i_turns_it_a_quarter_turn_and_twice_a_half_turn() {
-    let mut scene = ComplexPlane::new();
+    let mut scene = ComplexScene::new();
     scene.multiply_z1_by_i().expect("a quarter turn");
     // (2 + i) i = 2i + i^2 = -1 + 2i: turned by 90 degrees, length sqrt(5) kept.
-    let r = scene.readouts();
+    let r = scene.values();
     assert_complex("(2 + i) i", r.z1, [-1.0, 2.0], 0.0);
     assert_close(
         "turned by pi/2",
@@ -131,7 +170,7 @@ fn multiplying_z1_by_i_turns_it_a_quarter_turn_and_twice_a_half_turn() {
     assert_close("length kept", r.polar1.0, 5f64.sqrt(), 1e-15);
     scene.multiply_z1_by_i().expect("another quarter turn");
     // (-1 + 2i) i = -i + 2i^2 = -2 - i = -(2 + i): i^2 = -1 is a half turn.
-    let r = scene.readouts();
+    let r = scene.values();
     assert_complex("(2 + i) i^2", r.z1, [-2.0, -1.0], 0.0);
     assert_eq!(r.turns, 2);
     assert_complex("i^2", r.i_power, [-1.0, 0.0], 0.0);
@@ -146,14 +185,14 @@ fn multiplying_z1_by_i_turns_it_a_quarter_turn_and_twice_a_half_turn() {
     );
     // Setting z1 starts afresh.
     scene.set(Point::Z1, 1.0, 0.0).expect("a finite point");
-    assert_eq!(scene.readouts().turns, 0);
+    assert_eq!(scene.values().turns, 0);
     assert_eq!(scene.before_turns(), None);
 }
 
 #[wasm_bindgen_test(unsupported = test)]
 fn in_polar_form_the_lengths_multiply_and_the_angles_add() {
     let mut rng = Rng::new(0xC0FFEE);
-    let mut scene = ComplexPlane::new();
+    let mut scene = ComplexScene::new();
     for _ in 0..SWEEP {
         let (a, b, c, d) = (
             rng.range(-5.0, 5.0),
@@ -163,7 +202,7 @@ fn in_polar_form_the_lengths_multiply_and_the_angles_add() {
         );
         scene.set(Point::Z1, a, b).expect("finite");
         scene.set(Point::Z2, c, d).expect("finite");
-        let r = scene.readouts();
+        let r = scene.values();
         // glam's rotate is (ac - bd, bc + ad): the complex product, computed independently.
         let oracle = DVec2::new(a, b).rotate(DVec2::new(c, d));
         assert_complex("z1 z2 against glam", r.product, [oracle.x, oracle.y], 1e-13);
@@ -190,9 +229,9 @@ fn in_polar_form_the_lengths_multiply_and_the_angles_add() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn a_unit_complex_number_turns_z1_without_changing_its_length() {
-    let mut scene = ComplexPlane::new();
-    scene.apply(Preset::UnitRotation);
-    let r = scene.readouts();
+    let mut scene = ComplexScene::new();
+    apply(&mut scene, preset("unit-rotation"));
+    let r = scene.values();
     // z2 = cos 60deg + i sin 60deg = 1/2 + (sqrt 3 / 2) i, length 1.
     assert_complex("z2", r.z2, [0.5, 3f64.sqrt() / 2.0], 1e-15);
     assert_close("r2", r.polar2.0, 1.0, 1e-15);
@@ -210,9 +249,9 @@ fn a_unit_complex_number_turns_z1_without_changing_its_length() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn dividing_by_zero_is_undefined_with_the_cores_message_and_the_other_results_still_show() {
-    let mut scene = ComplexPlane::new();
-    scene.apply(Preset::ZeroDivisor);
-    let r = scene.readouts();
+    let mut scene = ComplexScene::new();
+    apply(&mut scene, preset("zero-divisor"));
+    let r = scene.values();
     assert_complex("z2", r.z2, [0.0, 0.0], 0.0);
     assert_eq!(r.quotient, Err(MathError::ZeroComplexDivisor));
     let message = r.quotient.clone().expect_err("undefined").to_string();
@@ -237,21 +276,21 @@ fn dividing_by_zero_is_undefined_with_the_cores_message_and_the_other_results_st
 
 #[wasm_bindgen_test(unsupported = test)]
 fn z_times_its_conjugate_is_the_real_number_a_squared_plus_b_squared() {
-    let mut scene = ComplexPlane::new();
+    let mut scene = ComplexScene::new();
     // (2 + i)(2 - i) = 4 - 2i + 2i - i^2 = 4 + 1 = 5
-    let r = scene.readouts();
+    let r = scene.values();
     assert_complex("z1 z1*", r.z1_z1_conjugate, [5.0, 0.0], 1e-15);
     assert_close("|z1|^2", r.abs1_squared, 5.0, 1e-14);
     // (3 - 4i)(3 + 4i) = 9 + 16 = 25
     scene.set(Point::Z1, 3.0, -4.0).expect("finite");
-    let r = scene.readouts();
+    let r = scene.values();
     assert_complex("z1 z1*", r.z1_z1_conjugate, [25.0, 0.0], 0.0);
     assert_close("|z1|^2", r.abs1_squared, 25.0, 0.0);
 }
 
 #[wasm_bindgen_test(unsupported = test)]
 fn bad_input_is_refused_and_the_last_good_state_stays() {
-    let mut scene = ComplexPlane::new();
+    let mut scene = ComplexScene::new();
     let good = scene.clone();
     for (re, im) in [
         (f64::NAN, 0.0),
@@ -288,7 +327,7 @@ fn bad_input_is_refused_and_the_last_good_state_stays() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_screen_and_the_plane_agree_and_a_drag_puts_the_point_under_the_pointer() {
-    let mut scene = ComplexPlane::new();
+    let mut scene = ComplexScene::new();
     // The farthest shown point is -3 + i or 3 + 0i: 1.25 * 3 = 3.75, so the view reaches 4
     // units from the centre to the nearer edge: 0.5 * 300 / 4 = 37.5 pixels per unit.
     assert_close("extent", scene.extent(), 4.0, 0.0);
@@ -313,7 +352,7 @@ fn the_screen_and_the_plane_agree_and_a_drag_puts_the_point_under_the_pointer() 
 
 #[wasm_bindgen_test(unsupported = test)]
 fn pick_finds_the_point_under_the_pointer_and_nothing_far_away() {
-    let scene = ComplexPlane::new();
+    let scene = ComplexScene::new();
     // z1 = 2 + i at (275, 112.5), z2 = -1 + i at (162.5, 112.5) (see the test above).
     assert_eq!(scene.pick(280.0, 109.5, W, H, 1.0), Some(Point::Z1));
     assert_eq!(scene.pick(160.0, 118.0, W, H, 1.0), Some(Point::Z2));
@@ -325,7 +364,7 @@ fn pick_finds_the_point_under_the_pointer_and_nothing_far_away() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn arrow_keys_nudge_the_selected_point_by_a_tenth_of_the_grid_step() {
-    let mut scene = ComplexPlane::new();
+    let mut scene = ComplexScene::new();
     scene.select(Point::Z2);
     // The grid step is 1, so a key moves 0.1: -1 + i -> -0.9 + i.
     scene.nudge(1.0, 0.0).expect("a step right");
@@ -338,7 +377,7 @@ fn arrow_keys_nudge_the_selected_point_by_a_tenth_of_the_grid_step() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_frame_has_the_axes_the_unit_circle_and_a_labelled_arrow_for_each_shown_result() {
-    let mut scene = ComplexPlane::new();
+    let mut scene = ComplexScene::new();
     let drawn = scene.frame(W, H, 1.0).expect("a frame");
     assert!(
         drawn.windows(2).all(|w| w[0].depth >= w[1].depth),
@@ -373,7 +412,7 @@ fn the_frame_has_the_axes_the_unit_circle_and_a_labelled_arrow_for_each_shown_re
 
 #[wasm_bindgen_test(unsupported = test)]
 fn the_product_arcs_sweep_theta1_theta2_and_their_sum_at_different_radii() {
-    let scene = ComplexPlane::new();
+    let scene = ComplexScene::new();
     let t1 = DVec2::new(2.0, 1.0).to_angle();
     let t2 = DVec2::new(-1.0, 1.0).to_angle(); // 3 pi / 4
     let found = arcs(&scene);
@@ -397,11 +436,11 @@ fn the_product_arcs_sweep_theta1_theta2_and_their_sum_at_different_radii() {
 
 #[wasm_bindgen_test(unsupported = test)]
 fn fit_view_keeps_z1_z2_and_every_shown_result_on_the_canvas() {
-    let mut scene = ComplexPlane::new();
-    scene.apply(Preset::TextbookProduct);
+    let mut scene = ComplexScene::new();
+    apply(&mut scene, preset("textbook-product"));
     // The farthest point is -5 + 10i: 1.25 * 10 = 12.5, so the view reaches 15.
     assert_close("extent", scene.extent(), 15.0, 0.0);
-    let r = scene.readouts();
+    let r = scene.values();
     let quotient = r.quotient.clone().expect("defined");
     for z in [
         r.z1,
@@ -428,35 +467,236 @@ fn fit_view_keeps_z1_z2_and_every_shown_result_on_the_canvas() {
 }
 
 #[wasm_bindgen_test(unsupported = test)]
-fn presets_are_named_and_reset_restores_the_start() {
-    for (name, preset) in [
-        ("i-times-i", Preset::ITimesI),
-        ("textbook-product", Preset::TextbookProduct),
-        ("unit-rotation", Preset::UnitRotation),
-        ("zero-divisor", Preset::ZeroDivisor),
-        ("reset", Preset::Reset),
-    ] {
-        assert_eq!(Preset::parse(name), Some(preset));
-    }
-    assert_eq!(Preset::parse("nope"), None);
+fn the_presets_are_patches_and_reset_restores_the_start() {
     for operation in Operation::ALL {
         assert_eq!(Operation::parse(operation.name()), Some(operation));
     }
-    let mut scene = ComplexPlane::new();
-    scene.apply(Preset::TextbookProduct);
+    let mut scene = ComplexScene::new();
+    apply(&mut scene, preset("textbook-product"));
     scene.multiply_z1_by_i().expect("a turn");
-    scene.set_shown(Operation::Quotient, false);
-    scene.select(Point::Z2);
-    scene.apply(Preset::Reset);
-    assert_eq!(scene, ComplexPlane::new());
+    apply(
+        &mut scene,
+        ComplexPatch {
+            quotient: Some(false),
+            selected: Some("z2".into()),
+            ..Default::default()
+        },
+    );
+    // Reset applies the defaults, the state of a new scene.
+    apply(&mut scene, ComplexScene::defaults().into());
+    assert_eq!(scene, ComplexScene::new());
+}
+
+// The scene contract (crate/scenes/mod.rs).
+
+/// Every field changed: `z1` after 7 quarter turns (more than a whole turn), `z2` elsewhere,
+/// `z2` selected, every result hidden.
+fn given() -> ComplexState {
+    ComplexState {
+        z1: [-0.75, 3.5],
+        z2: [0.25, -2.0],
+        turns: 7.0,
+        selected: "z2".into(),
+        sum: false,
+        difference: false,
+        product: false,
+        quotient: false,
+        conjugate: false,
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_state_comes_back_exactly_as_given() {
+    common::contract::contract_holds::<ComplexScene>(given());
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_defaults_are_z1_two_plus_i_z2_minus_one_plus_i_every_result_shown() {
+    let d = ComplexScene::defaults();
+    assert_eq!((d.z1, d.z2, d.turns), ([2.0, 1.0], [-1.0, 1.0], 0.0));
+    assert_eq!(d.selected, "z1");
+    assert!(d.sum && d.difference && d.product && d.quotient && d.conjugate);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn bad_points_turns_and_choices_are_refused_by_name_and_the_value_stays() {
+    use common::contract::refuses;
+    let mut s = ComplexScene::default();
+    s.multiply_z1_by_i().expect("a turn");
+    let z1 = |z: [f64; 2]| ComplexPatch {
+        z1: Some(z),
+        ..Default::default()
+    };
+    refuses(&mut s, z1([f64::NAN, 0.0]), "z1", "finite");
+    // |z1|^2 = 1e400 overflows.
+    refuses(&mut s, z1([1e200, 0.0]), "z1", "finite");
+    let z2 = ComplexPatch {
+        z2: Some([0.0, f64::INFINITY]),
+        ..Default::default()
+    };
+    refuses(&mut s, z2, "z2", "finite");
+    for bad in [2.5, -1.0, 10_001.0, f64::NAN] {
+        let turns = ComplexPatch {
+            turns: Some(bad),
+            ..Default::default()
+        };
+        refuses(&mut s, turns, "turns", "whole number from 0 to 10000");
+    }
+    let z3 = ComplexPatch {
+        selected: Some("z3".into()),
+        ..Default::default()
+    };
+    refuses(&mut s, z3, "selected", "z1, z2");
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn one_bad_field_does_not_stop_the_others_and_a_new_z1_starts_its_turns_afresh() {
+    let mut s = ComplexScene::default();
+    let refused = s.set_state(ComplexPatch {
+        z1: Some([f64::NAN, 0.0]),
+        z2: Some([0.0, 3.0]),
+        sum: Some(false),
+        ..Default::default()
+    });
+    assert_eq!(refused.len(), 1, "{refused:?}");
+    assert_eq!(refused[0].name, "z1");
+    let state = s.state();
+    assert_eq!(
+        (state.z1, state.z2, state.sum),
+        ([2.0, 1.0], [0.0, 3.0], false)
+    );
+    s.multiply_z1_by_i().expect("a turn");
+    assert_eq!(s.state().turns, 1.0);
+    apply(
+        &mut s,
+        ComplexPatch {
+            z1: Some([1.0, 1.0]),
+            ..Default::default()
+        },
+    );
+    assert_eq!(s.state().turns, 0.0, "z1 set without turns: no turns");
+    assert_eq!(s.values().before, None);
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_readouts_of_minus_four_plus_three_i_after_one_turn_and_one_minus_two_i() {
+    // z1 = a + bi = -4 + 3i after one quarter turn, z2 = c + di = 1 - 2i.
+    let mut s = ComplexScene::default();
+    apply(
+        &mut s,
+        ComplexPatch {
+            z1: Some([-4.0, 3.0]),
+            z2: Some([1.0, -2.0]),
+            turns: Some(1.0),
+            ..Default::default()
+        },
+    );
+    let r = s.readouts();
+    // (a + c) + (b + d)i = -3 + i; (a - c) + (b - d)i = -5 + 5i.
+    assert_eq!(r.sum, [-3.0, 1.0]);
+    assert_eq!(r.difference, [-5.0, 5.0]);
+    // ac = -4, bd = -6, ad = 8, bc = 3: (ac - bd) + (ad + bc)i = 2 + 11i.
+    let t = &r.terms;
+    assert_eq!([t.ac, t.bd, t.ad, t.bc], [-4.0, -6.0, 8.0, 3.0]);
+    assert_eq!(r.product, [2.0, 11.0]);
+    // c^2 + d^2 = 5, ac + bd = -10, bc - ad = -5: the quotient is -10/5 + (-5/5)i = -2 - i.
+    assert_eq!([t.denominator, t.real_top, t.imag_top], [5.0, -10.0, -5.0]);
+    assert_all_close(
+        "z1 / z2",
+        &r.quotient.expect("defined"),
+        &[-2.0, -1.0],
+        1e-15,
+    );
+    assert_eq!(r.quotient_error, None);
+    // z1* = -4 - 3i; z1 z1* = 16 + 9 = 25 = |z1|^2.
+    assert_eq!(r.conjugate, [-4.0, -3.0]);
+    assert_eq!(r.z1_z1_conjugate, [25.0, 0.0]);
+    assert_close("|z1|^2", r.abs1_squared, 25.0, 0.0);
+    // r1 = 5, r2 = sqrt 5, r1 r2 = 5 sqrt 5 = sqrt(4 + 121) = |2 + 11i|.
+    assert_all_close("polar z1", &r.polar1, &[5.0, 3f64.atan2(-4.0)], 1e-15);
+    assert_all_close(
+        "polar z2",
+        &r.polar2,
+        &[5f64.sqrt(), (-2f64).atan2(1.0)],
+        1e-15,
+    );
+    assert_close("r1 r2", r.r1_r2, 125f64.sqrt(), 1e-14);
+    assert_close("|z1 z2|", r.polar_product[0], 125f64.sqrt(), 1e-14);
+    assert_close(
+        "theta1 + theta2",
+        r.theta_sum,
+        3f64.atan2(-4.0) + (-2f64).atan2(1.0),
+        1e-15,
+    );
+    // One turn: i^1 = i, pi/2; before it z1 (-i) = 4i + 3 = 3 + 4i.
+    assert_eq!(
+        (r.turns, r.i_power, r.before),
+        (1.0, [0.0, 1.0], Some([3.0, 4.0]))
+    );
+    assert_close("turn angle", r.turn_angle, FRAC_PI_2, 0.0);
+    assert_eq!(r.i_squared, [-1.0, 0.0]);
+    // The farthest point shown is 2 + 11i: 1.25 * 11 = 13.75, so the view reaches 15, and the
+    // grid step is the largest 1, 2, 5 times 10^k at most 15 / 2.5 = 6: 5.
+    assert_eq!((r.extent, r.grid_step), (15.0, 5.0));
+    // z2 = 0: the quotient is undefined, with the core's message.
+    apply(
+        &mut s,
+        ComplexPatch {
+            z2: Some([0.0, 0.0]),
+            ..Default::default()
+        },
+    );
+    let r = s.readouts();
+    assert_eq!(r.quotient, None);
+    assert!(r
+        .quotient_error
+        .expect("a message")
+        .contains("cannot divide by the complex number 0"));
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_records_declare_their_link_names_and_typescript_types() {
+    use common::contract::{declared_fields, value_names};
+    use quaternion_playground::record::Field;
+    let fields = declared_fields::<ComplexState>();
+    assert_eq!(
+        fields,
+        [
+            "z1: [number, number]",
+            "z2: [number, number]",
+            "turns: number",
+            "selected: string",
+            "sum: boolean",
+            "difference: boolean",
+            "product: boolean",
+            "quotient: boolean",
+            "conjugate: boolean",
+        ]
+    );
+    let names = value_names(&given().to_value());
+    assert_eq!(names.len(), fields.len());
+    let readouts = declared_fields::<ComplexReadouts>();
+    for field in [
+        "quotient: [number, number] | null",
+        "quotientError: string | null",
+        "terms: ComplexTerms",
+        "before: [number, number] | null",
+    ] {
+        assert!(
+            readouts.contains(&field.to_string()),
+            "{field} in {readouts:?}"
+        );
+    }
 }
 
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
     use crate::common::browser::{canvas, pixel};
-    use quaternion_playground::bindings::ComplexPlaneScene;
+    use js_sys::{Array, Object, Reflect};
+    use quaternion_playground::bindings::ComplexScene as ComplexSceneClass;
     use quaternion_playground::picture::BACKGROUND;
+    use wasm_bindgen::{JsCast, JsValue};
 
     fn near(a: [u8; 3], b: [u8; 3], tol: i32) -> bool {
         a.iter()
@@ -464,10 +704,37 @@ mod in_the_browser {
             .all(|(x, y)| (*x as i32 - y as i32).abs() <= tol)
     }
 
+    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
+        let o = Object::new();
+        for (k, v) in pairs {
+            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
+        }
+        o.into()
+    }
+
+    fn get(o: &JsValue, k: &str) -> JsValue {
+        Reflect::get(o, &JsValue::from_str(k)).expect("get")
+    }
+
+    fn numbers(values: &[f64]) -> JsValue {
+        values
+            .iter()
+            .map(|v| JsValue::from_f64(*v))
+            .collect::<Array>()
+            .into()
+    }
+
+    fn set_state(scene: &mut ComplexSceneClass, patch: &JsValue) -> Array {
+        scene
+            .set_state(patch.unchecked_ref())
+            .expect("an object")
+            .unchecked_into()
+    }
+
     #[wasm_bindgen_test]
     fn the_scene_class_draws_z1_and_z2_in_their_colours_where_they_are() {
         let ctx = canvas(W as u32, H as u32);
-        let mut scene = ComplexPlaneScene::new(ctx.clone(), W, H, 1.0).expect("a scene");
+        let mut scene = ComplexSceneClass::new(ctx.clone(), W, H, 1.0).expect("a scene");
         scene.draw().expect("drawn");
         // z1 = 2 + i at (275, 112.5) and z2 = -1 + i at (162.5, 112.5): their handles.
         let z1 = pixel(&ctx, 275.0, 112.0);
@@ -483,9 +750,89 @@ mod in_the_browser {
         scene.draw().expect("drawn");
         let moved = pixel(&ctx, 200.0, 131.0);
         assert!(near(moved, Z1_COLOR, 12), "z1 now at 0.5i: {moved:?}");
-        assert!(scene.select(3).is_err(), "only 1 and 2 are points");
-        assert!(scene.set_shown("nope", true).is_err());
-        assert!(scene.preset("nope").is_err());
-        assert!(scene.set_z1(f64::NAN, 0.0).is_err());
+        let state: JsValue = scene.state().into();
+        let z1: Array = get(&state, "z1").unchecked_into();
+        assert_eq!(
+            (z1.get(0).as_f64(), z1.get(1).as_f64()),
+            (Some(0.0), Some(0.5))
+        );
+        assert!(
+            scene.drag_to(3, 1.0, 1.0).is_err(),
+            "only 1 and 2 are points"
+        );
+        assert!(scene.nudge(f64::NAN, 0.0).is_err());
+    }
+
+    #[wasm_bindgen_test]
+    fn the_scene_class_takes_and_gives_plain_objects_with_the_link_names() {
+        let ctx = canvas(W as u32, H as u32);
+        let mut scene = ComplexSceneClass::new(ctx, W, H, 1.0).expect("a scene");
+        let patch = object(&[
+            ("z1", numbers(&[-4.0, 3.0])),
+            ("z2", numbers(&[1.0, -2.0])),
+            ("turns", JsValue::from_f64(5.0)),
+            ("selected", JsValue::from_str("z2")),
+            ("sum", JsValue::FALSE),
+        ]);
+        assert_eq!(set_state(&mut scene, &patch).length(), 0);
+        let state: JsValue = scene.state().into();
+        assert_eq!(
+            get(&state, "turns").as_f64(),
+            Some(5.0),
+            "the turns as given"
+        );
+        assert_eq!(get(&state, "selected").as_string().as_deref(), Some("z2"));
+        assert_eq!(get(&state, "sum").as_bool(), Some(false));
+        let r: JsValue = scene.readouts().into();
+        // (-4 + 3i)(1 - 2i) = (-4 + 6) + (8 + 3)i = 2 + 11i; five turns: z1 (-i)^5 = z1 (-i) = 3 + 4i.
+        let product: Array = get(&r, "product").unchecked_into();
+        assert_eq!(
+            (product.get(0).as_f64(), product.get(1).as_f64()),
+            (Some(2.0), Some(11.0))
+        );
+        let before: Array = get(&r, "before").unchecked_into();
+        assert_eq!(
+            (before.get(0).as_f64(), before.get(1).as_f64()),
+            (Some(3.0), Some(4.0))
+        );
+        assert_eq!(get(&get(&r, "terms"), "denominator").as_f64(), Some(5.0));
+        assert!(get(&r, "quotientError").is_null());
+        // z1 multiplied by i through the class: (-4 + 3i) i = -3 - 4i, six turns.
+        scene.multiply_z1_by_i().expect("a turn");
+        let state: JsValue = scene.state().into();
+        assert_eq!(get(&state, "turns").as_f64(), Some(6.0));
+    }
+
+    #[wasm_bindgen_test]
+    fn a_bad_value_is_refused_by_name_and_a_non_object_throws() {
+        let ctx = canvas(W as u32, H as u32);
+        let mut scene = ComplexSceneClass::new(ctx, W, H, 1.0).expect("a scene");
+        let patch = object(&[
+            ("z1", numbers(&[f64::NAN, 0.0])),
+            ("sum", JsValue::from_str("yes")),
+            ("selected", JsValue::from_str("z3")),
+            ("product", JsValue::FALSE),
+        ]);
+        let refused = set_state(&mut scene, &patch);
+        let names: Vec<String> = refused
+            .iter()
+            .map(|r| get(&r, "name").as_string().expect("a name"))
+            .collect();
+        assert_eq!(names, ["sum", "z1", "selected"]);
+        assert_eq!(
+            get(&refused.get(0), "message").as_string().as_deref(),
+            Some("expected true or false, got a text")
+        );
+        let state: JsValue = scene.state().into();
+        let z1: Array = get(&state, "z1").unchecked_into();
+        assert_eq!(z1.get(0).as_f64(), Some(2.0), "z1 stays");
+        assert_eq!(
+            get(&state, "product").as_bool(),
+            Some(false),
+            "the rest applies"
+        );
+        assert!(scene
+            .set_state(JsValue::from_f64(3.0).unchecked_ref())
+            .is_err());
     }
 }
