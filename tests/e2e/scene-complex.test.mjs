@@ -1,4 +1,4 @@
-// End-to-end tests of scene 1, complex numbers, in headless Chromium: it loads with no problems
+// End-to-end tests of the complex-numbers scene (`complex`) in headless Chromium: it loads with no problems
 // and shows the lecture's numbers; typing, dragging, the keyboard, "multiply z1 by i" and the
 // presets change the readouts to what the core computes (checked against the lecture's formulas
 // by hand and against the built WASM core loaded in node); bad typed values get a message beside
@@ -22,9 +22,9 @@ after(async () => {
   await suite?.stop();
 });
 
-/** "a + bi" as the readouts print it (4 decimals, no "-0.0000"). */
+/** "a + bi" as the readouts print it (lib/format.js `f.complex`: 4 decimals, no "-0.0000", U+2212 between the terms). */
 function fc(re, im) {
-  return `${f4(re)} ${im < 0 && f4(im) !== '0.0000' ? '-' : '+'} ${f4(Math.abs(im))}i`;
+  return `${f4(re)} ${im < 0 && f4(im) !== '0.0000' ? '\u2212' : '+'} ${f4(Math.abs(im))}i`;
 }
 
 /** The core's product and quotient of a + bi and c + di, computed in node. */
@@ -49,7 +49,7 @@ async function plane(page, extent) {
   return (re, im) => [box.x + box.width / 2 + s * re, box.y + box.height / 2 - s * im];
 }
 
-describe('scene 1: complex numbers', () => {
+describe('complex numbers', () => {
   test('loads with no problems and shows the lecture operations on z1 = 2 + i, z2 = -1 + i', async () => {
     const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#complex`);
     try {
@@ -71,7 +71,7 @@ describe('scene 1: complex numbers', () => {
       assert.match(await readout(page, 'lengths multiply'), /= 3\.1623 = \|z1 z2\| = 3\.1623$/);
       const tex = await page.locator('.complex-formula').first().getAttribute('data-tex');
       assert.match(tex, /\(ac - bd\) \+ \(ad \+ bc\)i/, 'the lecture formula');
-      assert.match(tex, /= \{-3\} \+ i/, 'with the numbers substituted');
+      assert.match(tex, /= -3\.0000 \+ 1\.0000i/, 'with the numbers substituted (the readouts\' digits)');
       assert.equal(await page.locator('.scene-canvas').getAttribute('aria-label').then((l) => l.includes('complex plane')), true);
       await assertNoProblems(page, problems, '#complex');
     } finally {
@@ -202,7 +202,7 @@ describe('scene 1: complex numbers', () => {
       assert.match(await readout(page, 'polar z1 z2'), new RegExp(`^r = ${Math.sqrt(4.25).toFixed(4)}`));
       await page.click('[data-preset="zero-divisor"]');
       assert.match(await readout(page, 'z1 / z2'), /^undefined/);
-      await page.click('[data-preset="reset"]');
+      await page.click('[data-action="reset"]');
       assert.equal(await readout(page, 'z1 z2'), fc(-3, 1));
       assert.equal(await page.isChecked('[data-field="show-sum"]'), true);
       // Degrees, as chosen in the Conventions scene: theta1 = atan2(1, 2) = 26.57 degrees.

@@ -5,7 +5,7 @@
 //     coreClass: 'SlerpScene',                      // the core's scene class (crate/bindings)
 //     params: { t: param.number({ min: 0, max: 1 }), ... },   // how each link value is read
 //     controls: [control.slider('t', { label, min, max, step }), ...],
-//     presets: [['90° about x', { start: [1, 0, 0, 0], ... }], ...],
+//     presets: [['90° about x', { start: [1, 0, 0, 0], ... }, { 'data-preset': '...' }], ...],
 //     readouts: [['Ω', (r, f) => f.angle(r.omega)], ...],
 //     formula: (r, f, state) => ['\\Omega = ...', ...],
 //   });
@@ -129,16 +129,21 @@ function mountScene(spec, root, settings) {
     if (hasPlay) apply({ play: false });
     showMessage('');
     refresh();
-  });
+  }, { 'data-action': 'reset' });
   ui.controls.append(...controls.filter((c) => c.before).map((c) => c.element), el('div', { class: 'buttons' }, play, reset), ...controls.filter((c) => !c.before).map((c) => c.element));
-  for (const [label, patch] of spec.presets ?? []) {
+  // A preset is [label, patch (or kit => patch), attributes of its button (optional)].
+  for (const [label, patch, attrs] of spec.presets ?? []) {
     ui.presets.append(
-      button(label, () => {
-        loop.pause();
-        const refused = apply(typeof patch === 'function' ? patch(kit) : patch);
-        showMessage(refused.map((r) => `${r.name}: ${r.message}`).join('; '));
-        refresh();
-      }),
+      button(
+        label,
+        () => {
+          loop.pause();
+          const refused = apply(typeof patch === 'function' ? patch(kit) : patch);
+          showMessage(refused.map((r) => `${r.name}: ${r.message}`).join('; '));
+          refresh();
+        },
+        attrs,
+      ),
     );
   }
 
