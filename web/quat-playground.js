@@ -12,7 +12,7 @@ import init, * as core from './pkg/quaternion_playground.js';
 import { el, errorText } from './lib/dom.js';
 import { createSettings } from './lib/settings.js';
 import { hostScene, attributePairs } from './lib/host.js';
-import { paramsOf, quote } from './lib/state.js';
+import { paramsOf, quote, SETTING_PARAMS } from './lib/state.js';
 import { statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
 
@@ -23,8 +23,12 @@ let ready = null;
 /** The WASM core, loaded once for every element of the page. */
 const loadCore = () => (ready ??= init().then(() => core));
 
-/** Every attribute name an element reacts to: the scene and every scene's parameters. */
-const OBSERVED = [...new Set(['scene', 'v', ...SCENES.flatMap((s) => Object.keys(paramsOf(s)))])];
+/**
+ * Every attribute name an element reacts to: the scene and every scene's parameters. Read when
+ * the module loads, before the core: a kit scene's names come from `paramNames`, since its
+ * `params` take their defaults from the core.
+ */
+const OBSERVED = [...new Set(['scene', 'v', ...Object.keys(SETTING_PARAMS), ...SCENES.flatMap((s) => s.paramNames ?? Object.keys(paramsOf(s)))])];
 
 export class QuatPlayground extends HTMLElement {
   static observedAttributes = OBSERVED;

@@ -87,6 +87,8 @@ export function defineScene(spec) {
     id: spec.id,
     title: spec.title,
     summary: spec.summary,
+    /** The link parameters' names, known before the core is loaded (the custom element's attributes). */
+    paramNames: Object.keys(spec.params),
     /** The link parameters with the core's defaults (read once, after the core is loaded). */
     get params() {
       params ??= paramsWithDefaults(spec);
