@@ -82,7 +82,8 @@ function setup(kit) {
   const { scene, ui, apply } = kit;
   ui.canvas.classList.add('complex-canvas');
   ui.canvasBox.after(ui.readout.closest('.readout-box'));
-  const formulas = [operationsTex, polarTex].map((tex) => ({ tex, element: el('div', { class: 'complex-formula' }) }));
+  // Focusable: a formula wider than the panel scrolls, and the keyboard must reach it.
+  const formulas = [operationsTex, polarTex].map((tex, i) => ({ tex, element: el('div', { class: 'complex-formula', tabindex: '0', role: 'group', 'aria-label': i ? 'The product in polar form' : 'The four operations' }) }));
   ui.formula.append(...formulas.map((x) => x.element));
   const local = (e) => {
     const box = ui.canvas.getBoundingClientRect();
