@@ -17,7 +17,7 @@ PORT ?= 5173
 setup:
 	@bash scripts/setup.sh
 
-# The WASM package the page and the JS tests import: web/pkg (release build, wasm-opt -O3).
+# The WASM package the page and the JS tests import: web/pkg (release build, wasm-opt -Os).
 pkg: setup
 	@echo "build: wasm-pack build --target web --out-dir web/pkg --release"
 	@wasm-pack --quiet build --target web --out-dir web/pkg --release

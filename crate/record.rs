@@ -136,7 +136,7 @@ impl Field for String {
 impl Field for Vec<f64> {
     const TS: &'static str = "number[]";
     fn to_value(&self) -> Value {
-        Value::List(self.iter().map(|v| Value::Number(*v)).collect())
+        numbers_value(self)
     }
     fn from_value(value: Value) -> Result<Vec<f64>, String> {
         match value {
@@ -177,22 +177,42 @@ impl<T: Record> Field for Vec<T> {
     }
 }
 
-/// `[f64; N]` for the lengths the scenes use, typed as TypeScript tuples.
+/// `[f64; N]` for the lengths the scenes use, typed as TypeScript tuples (through one shared,
+/// out-of-line conversion for every length).
 macro_rules! number_arrays {
     ($($n:literal => $ts:literal),* $(,)?) => {$(
         impl Field for [f64; $n] {
             const TS: &'static str = $ts;
             fn to_value(&self) -> Value {
-                Value::List(self.iter().map(|v| Value::Number(*v)).collect())
+                numbers_value(self)
             }
             fn from_value(value: Value) -> Result<[f64; $n], String> {
-                let list = Vec::<f64>::from_value(value)?;
-                let got = list.len();
-                list.try_into()
-                    .map_err(|_| format!("expected {} numbers, got {got}", $n))
+                let mut out = [0.0; $n];
+                numbers_into(value, &mut out)?;
+                Ok(out)
             }
         }
     )*};
+}
+
+#[inline(never)]
+fn numbers_value(values: &[f64]) -> Value {
+    Value::List(values.iter().map(|v| Value::Number(*v)).collect())
+}
+
+/// Fills `out` from a list of exactly `out.len()` numbers.
+#[inline(never)]
+fn numbers_into(value: Value, out: &mut [f64]) -> Result<(), String> {
+    let list = Vec::<f64>::from_value(value)?;
+    if list.len() != out.len() {
+        return Err(format!(
+            "expected {} numbers, got {}",
+            out.len(),
+            list.len()
+        ));
+    }
+    out.copy_from_slice(&list);
+    Ok(())
 }
 
 number_arrays! {
@@ -227,6 +247,31 @@ optional_number_arrays! {
     2 => "[number, number] | null",
     3 => "[number, number, number] | null",
     4 => "[number, number, number, number] | null",
+}
+
+/// One field of a partial update: the value `get` gives for `name`, if any, as a `T`; a value
+/// of the wrong type is refused by name. One copy per field type serves every record (kept out
+/// of line, so a record's `read` is a list of calls: the `.wasm` stays small).
+#[inline(never)]
+pub fn read_field<T: Field>(
+    get: &mut dyn FnMut(&'static str) -> Option<Value>,
+    name: &'static str,
+    refused: &mut Vec<Refusal>,
+) -> Option<T> {
+    match T::from_value(get(name)?) {
+        Ok(v) => Some(v),
+        Err(message) => {
+            refused.push(Refusal { name, message });
+            None
+        }
+    }
+}
+
+/// One field's [`Value`]: one copy per field type for every record (out of line, as
+/// [`read_field`]).
+#[inline(never)]
+pub fn field_value<T: Field>(v: &T) -> Value {
+    v.to_value()
 }
 
 /// The total length of `parts` (for [`join`] at compile time).
@@ -321,7 +366,7 @@ macro_rules! record {
             const TS: &'static str = stringify!($name);
             fn to_value(&self) -> $crate::record::Value {
                 $crate::record::Value::Record(vec![
-                    $( ($js, $crate::record::Field::to_value(&self.$field)), )*
+                    $( ($js, $crate::record::field_value(&self.$field)), )*
                 ])
             }
             fn from_value(value: $crate::record::Value) -> Result<$name, String> {
@@ -375,14 +420,7 @@ macro_rules! record {
                 ) -> ($patch, Vec<$crate::record::Refusal>) {
                     let mut refused = Vec::new();
                     let mut patch = $patch::default();
-                    $(
-                        if let Some(value) = get($js) {
-                            match $crate::record::Field::from_value(value) {
-                                Ok(v) => patch.$field = Some(v),
-                                Err(message) => refused.push($crate::record::Refusal { name: $js, message }),
-                            }
-                        }
-                    )*
+                    $( patch.$field = $crate::record::read_field(get, $js, &mut refused); )*
                     (patch, refused)
                 }
             }

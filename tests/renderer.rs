@@ -193,7 +193,6 @@ fn bad_spinner_input_keeps_the_last_good_state() {
 mod in_the_browser {
     use super::*;
     use crate::common::browser::{canvas, pixel};
-    use quaternion_playground::bindings::SpinScene;
     use quaternion_playground::renderer::{draw, Viewport, BACKGROUND};
 
     /// The screen point 3/4 of the way along body axis `axis` (outside the cube).
@@ -266,38 +265,5 @@ mod in_the_browser {
             BACKGROUND,
             "the whole backing store is painted"
         );
-    }
-
-    #[wasm_bindgen_test]
-    fn spin_scene_draws_and_keeps_its_axis_after_bad_input() {
-        let ctx = canvas(W as u32, H as u32);
-        let mut scene = SpinScene::new(ctx.clone(), W, H, 1.0)
-            .map_err(|_| "new")
-            .expect("a scene");
-        scene
-            .set_axis(0.0, 0.0, 1.0)
-            .map_err(|_| "axis")
-            .expect("nonzero axis");
-        scene
-            .set_speed(FRAC_PI_2)
-            .map_err(|_| "speed")
-            .expect("finite");
-        scene.frame(1.0).map_err(|_| "frame").expect("a frame");
-        assert!(
-            scene.set_axis(0.0, 0.0, 0.0).is_err(),
-            "the zero axis is refused"
-        );
-        scene
-            .frame(1.0)
-            .map_err(|_| "frame")
-            .expect("still drawing");
-        let q = scene.orientation().value();
-        assert_quat(
-            "two seconds at pi/2 about z",
-            q,
-            rotation_axis(DVec3::Z, 2.0 * FRAC_PI_2).expect("axis"),
-            1e-12,
-        );
-        assert_eq!(pixel(&ctx, 2.0, 2.0), BACKGROUND);
     }
 }

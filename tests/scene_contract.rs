@@ -203,7 +203,6 @@ mod benchmark {
         let mut s = BenchmarkScene::default();
         let bad = BenchmarkPatch {
             n: Some("1000".into()),
-            ..Default::default()
         };
         refuses(&mut s, bad, "n", "64, 4096, 65536");
         assert_eq!(s.readouts().n, 4096.0);

@@ -142,6 +142,8 @@ async function main() {
     memoryBytes: () => wasm.memory.buffer.byteLength,
     /** The link parameters of scene `id`, as plain data. */
     describe: (id) => describeParams(SCENES.find((s) => s.id === id)),
+    /** The core's defaults of a scene (its class's `defaults()`), as the kit reads them. */
+    defaults: (id) => SCENES.find((s) => s.id === id)?.defaults(),
   };
   // Ready once the formulas (KaTeX, loaded after the first frame) are typeset too.
   await formulasTypeset();

@@ -28,7 +28,6 @@ pub mod js;
 pub mod pros_cons;
 mod scene_class;
 pub mod slerp;
-pub mod spin;
 pub mod surface;
 
 pub use algebra::AlgebraScene;
@@ -47,7 +46,6 @@ pub use conventions::ConventionsScene;
 pub use gimbal::GimbalScene;
 pub use pros_cons::ProsConsScene;
 pub use slerp::SlerpScene;
-pub use spin::SpinScene;
 
 use wasm_bindgen::prelude::*;
 

@@ -13,8 +13,8 @@
 //! - `readouts(): XReadouts`: every number the page shows, named;
 //! - `frame(dt)`: advances the animation by `dt` seconds and draws; `draw()` draws only;
 //! - `orbit(dYaw, dPitch)`: turns the camera (radians; throws in scenes without one);
-//! - `setDegrees(on)`, `setComponentOrder("wxyz" | "xyzw")`: how canvas labels read (the
-//!   page's settings);
+//! - `setReading(unit, order)`: how canvas labels read, the page's settings (`"rad"` or
+//!   `"deg"`; `"wxyz"` or `"xyzw"`);
 //! - `resize(width, height, pixelRatio)`, `setEmphasis(e)` (1 normally, 1.7 in a lecture hall).
 //!
 //! Everything that crosses is a plain JavaScript value: nothing to `free()` but the class.
@@ -131,23 +131,19 @@ macro_rules! scene_class {
                 }
             }
 
-            /// Labels on the canvas in degrees (`true`) or radians.
-            #[wasm_bindgen(js_name = setDegrees)]
-            pub fn set_degrees(&mut self, degrees: bool) {
-                $crate::scenes::Scene::set_degrees(&mut self.scene, degrees);
-            }
-
-            /// Labels on the canvas in the component order `"wxyz"` (the lecture's) or `"xyzw"`.
-            /// Throws for any other text.
-            #[wasm_bindgen(js_name = setComponentOrder)]
-            pub fn set_component_order(&mut self, order: &str) -> Result<(), wasm_bindgen::JsError> {
-                match order {
-                    "wxyz" | "xyzw" => {
-                        $crate::scenes::Scene::set_xyzw(&mut self.scene, order == "xyzw");
-                        Ok(())
-                    }
-                    _ => Err(wasm_bindgen::JsError::new("the component order must be \"wxyz\" or \"xyzw\"")),
+            /// How labels on the canvas read, the page's settings: angles in `unit` (`"rad"` or
+            /// `"deg"`), quaternion components in `order` (`"wxyz"`, the lecture's, or `"xyzw"`).
+            /// Throws for any other text; the labels stay as they were.
+            #[wasm_bindgen(js_name = setReading)]
+            pub fn set_reading(&mut self, unit: &str, order: &str) -> Result<(), wasm_bindgen::JsError> {
+                if !matches!(unit, "rad" | "deg") || !matches!(order, "wxyz" | "xyzw") {
+                    return Err(wasm_bindgen::JsError::new(
+                        "the reading is an angle unit \"rad\" or \"deg\" and a component order \"wxyz\" or \"xyzw\"",
+                    ));
                 }
+                $crate::scenes::Scene::set_degrees(&mut self.scene, unit == "deg");
+                $crate::scenes::Scene::set_xyzw(&mut self.scene, order == "xyzw");
+                Ok(())
             }
 
             /// Call after the canvas box changed size; the caller sets the canvas's pixel size

@@ -166,6 +166,34 @@ function perturbed(params) {
   return state;
 }
 
+describe('the core owns the state', () => {
+  for (const id of SCENE_IDS) {
+    test(`a new ${id} scene shows the core's defaults, and Reset brings them back after a link`, async () => {
+      // With reduced motion nothing plays, so the state stands still: only `play` is off.
+      const { context, page, problems } = await open(`${site.url}index.html#${id}`, { contextOptions: { reducedMotion: 'reduce' } });
+      const defaults = await page.evaluate((id) => window.__qp.defaults(id), id);
+      const still = 'play' in defaults ? { ...defaults, play: false } : defaults;
+      const shown = await page.evaluate(() => window.__qp.instance.getState());
+      assert.deepEqual(shown, still, `${id}: the page shows exactly the core's defaults`);
+      const params = await page.evaluate((id) => window.__qp.describe(id), id);
+      for (const p of params.filter((p) => !['order', 'unit', 'digits', 'lecture'].includes(p.name))) {
+        assert.deepEqual(p.fallback, defaults[p.name], `${id}: the link's default of ${p.name} is the core's`);
+      }
+      // A link that changes every parameter, then Reset: the core's defaults again (paused).
+      const wanted = perturbed(params);
+      await page.goto(`${site.url}index.html#${id}?${query(wanted)}`);
+      await page.reload();
+      await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+      assert.notDeepEqual(await page.evaluate(() => window.__qp.instance.getState()), defaults, `${id}: the link changed the state`);
+      await page.locator('[data-action="reset"]').first().click();
+      const reset = await page.evaluate(() => window.__qp.instance.getState());
+      assert.deepEqual(reset, still, `${id}: Reset gives the core's defaults`);
+      await assertClean(page, problems, `${id}: defaults and Reset`);
+      await context.close();
+    });
+  }
+});
+
 describe('links', () => {
   for (const id of SCENE_IDS) {
     test(`a link reproduces every parameter of the ${id} scene exactly, and the page's own link does too`, async () => {

@@ -129,6 +129,8 @@ export function defineScene(spec) {
     summary: spec.summary,
     /** The names of the link parameters (known before the core is loaded). */
     paramNames: Object.keys(spec.params),
+    /** The core's defaults, the state of a new scene (`XScene.defaults()`). */
+    defaults: () => core[spec.coreClass].defaults(),
     /** The link parameters with the core's defaults (read once, after the core is loaded). */
     get params() {
       params ??= paramsWithDefaults(spec);
@@ -145,8 +147,7 @@ function mountScene(spec, root, settings) {
   const { scene, fit } = attachScene(ui, SceneClass, settings);
   const unit = () => settings.get().angleUnit;
   const followSettings = () => {
-    scene.setDegrees(unit() === 'deg');
-    scene.setComponentOrder(settings.get().order);
+    scene.setReading(unit(), settings.get().order);
   };
   followSettings();
   const showMessage = (message) => setText(ui.message, message);

@@ -154,7 +154,11 @@ export default defineScene({
     z2: param.numbers(2, ANY_FINITE),
     turns: param.number({ min: 0, integer: true }),
     selected: param.choice(['z1', 'z2']),
-    ...Object.fromEntries(ALL.map((name) => [name, param.flag()])),
+    sum: param.flag(),
+    difference: param.flag(),
+    product: param.flag(),
+    quotient: param.flag(),
+    conjugate: param.flag(),
   },
   controls: [partFields, selectedRadios, shownBoxes, timesI],
   presets: [
