@@ -38,10 +38,13 @@ serve: pkg
 test: setup
 	@bash scripts/test.sh
 
-lint: setup
+# The Rust (fmt, clippy natively and for wasm32) and the page's JavaScript, type-checked by tsc
+# against the TypeScript declarations wasm-bindgen generates for the core (web/jsconfig.json).
+lint: pkg
 	cargo fmt --check
 	cargo clippy --all-targets -- -D warnings
 	cargo clippy --target wasm32-unknown-unknown --all-targets -- -D warnings
+	cd web && npx tsc -p jsconfig.json
 
 test-native: setup
 	cargo test

@@ -38,6 +38,8 @@ count_cargo native
 run chromium wasm-pack test --headless --chrome
 count_cargo chromium
 run package make --no-print-directory pkg
+# The page's JavaScript type-checked against the core's generated declarations (make lint).
+run types bash -c 'cd web && tsc -p jsconfig.json'
 # The static build that tests/e2e/embed.test.mjs serves from a sub-folder, as a course site would.
 run build make --no-print-directory build
 run js node --test tests/js/

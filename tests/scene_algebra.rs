@@ -924,7 +924,14 @@ mod in_the_browser {
             .map_err(|_| "new")
             .expect("a scene");
         assert!(scene.preset_state("nope").is_err());
-        assert!(scene.set_component_order("zyx").is_err());
+        assert!(
+            scene.set_reading("rad", "zyx").is_err(),
+            "an unknown component order"
+        );
+        assert!(
+            scene.set_reading("grad", "wxyz").is_err(),
+            "an unknown angle unit"
+        );
         let nan = object(&[("q", list(&[f64::NAN, 0.0, 0.0, 0.0]))]);
         assert_eq!(refused(&mut scene, nan), ["q"]);
         let short = object(&[("p", list(&[1.0, 2.0, 3.0]))]);

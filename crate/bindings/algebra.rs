@@ -1,5 +1,5 @@
 //! The quaternion-algebra scene (`algebra`) for JavaScript: the shared scene class, plus the
-//! chart's component order (a setting of the reader, like `setDegrees`) and the state a preset
+//! chart's component order (a setting of the reader: `setReading`) and the state a preset
 //! gives.
 
 use wasm_bindgen::prelude::*;
