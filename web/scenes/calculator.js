@@ -107,9 +107,6 @@ function setup(kit) {
     el('div', { class: 'calc-pqs' }, factors.p.element, factors.q.element),
     el('div', { class: 'field calc-digits' }, el('label', { for: 'calc-digits' }, 'Decimals shown'), digits),
   );
-  for (const [label, text] of PRESETS) {
-    ui.presets.append(el('button', { type: 'button', onclick: () => (apply({ source: text }), kit.refresh()) }, label));
-  }
   const out = Object.fromEntries(ROWS.map((name) => [name, readoutRow(ui.readout, name)]));
   const linesList = el('ol', { class: 'calc-lines', dataset: { readout: 'lines' } });
   const stepsBox = el('div', { class: 'calc-steps', dataset: { readout: 'steps' } });
@@ -196,6 +193,7 @@ export default defineScene({
     q: param.text(),
     decimals: param.choice(DECIMALS),
   },
+  presets: PRESETS.map(([label, source]) => [label, { source }]),
   drag: false,
   setup,
 });
