@@ -820,7 +820,8 @@ mod contract {
 mod in_the_browser {
     use super::*;
     use crate::common::browser::canvas;
-    use js_sys::{Array, Object, Reflect};
+    use crate::common::browser::{js_get, js_numbers, js_object, to_numbers};
+    use js_sys::Array;
     use quaternion_playground::bindings::AlgebraScene;
     use quaternion_playground::renderer::BACKGROUND;
     use wasm_bindgen::{JsCast, JsValue};
@@ -834,30 +835,6 @@ mod in_the_browser {
             .count()
     }
 
-    fn numbers(a: js_sys::Array) -> Vec<f64> {
-        a.iter().map(|v| v.as_f64().unwrap_or(f64::NAN)).collect()
-    }
-
-    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
-        let o = Object::new();
-        for (k, v) in pairs {
-            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
-        }
-        o.into()
-    }
-
-    fn get(o: &JsValue, k: &str) -> JsValue {
-        Reflect::get(o, &JsValue::from_str(k)).expect("get")
-    }
-
-    fn list(values: &[f64]) -> JsValue {
-        values
-            .iter()
-            .map(|v| JsValue::from_f64(*v))
-            .collect::<Array>()
-            .into()
-    }
-
     fn refused(scene: &mut AlgebraScene, patch: JsValue) -> Vec<String> {
         let refused: Array = scene
             .set_state(patch.unchecked_ref())
@@ -866,7 +843,7 @@ mod in_the_browser {
             .unchecked_into();
         refused
             .iter()
-            .map(|r| get(&r, "name").as_string().unwrap_or_default())
+            .map(|r| js_get(&r, "name").as_string().unwrap_or_default())
             .collect()
     }
 
@@ -903,15 +880,18 @@ mod in_the_browser {
         let readouts: JsValue = scene.readouts().into();
         assert_all_close(
             "pq through the binding",
-            &numbers(get(&readouts, "pq").unchecked_into()),
+            &to_numbers(js_get(&readouts, "pq").unchecked_into()),
             &[-60.0, 12.0, 30.0, 24.0],
             1e-12,
         );
-        assert_eq!(get(&get(&readouts, "differs"), "x").as_bool(), Some(true));
-        let table: Array = get(&readouts, "basisTable").unchecked_into();
+        assert_eq!(
+            js_get(&js_get(&readouts, "differs"), "x").as_bool(),
+            Some(true)
+        );
+        let table: Array = js_get(&readouts, "basisTable").unchecked_into();
         assert_eq!(table.length(), 16);
         assert_eq!(
-            get(&table.get(6), "product").as_string().as_deref(),
+            js_get(&table.get(6), "product").as_string().as_deref(),
             Some("k"),
             "i j = k"
         );
@@ -932,15 +912,15 @@ mod in_the_browser {
             scene.set_reading("grad", "wxyz").is_err(),
             "an unknown angle unit"
         );
-        let nan = object(&[("q", list(&[f64::NAN, 0.0, 0.0, 0.0]))]);
+        let nan = js_object(&[("q", js_numbers(&[f64::NAN, 0.0, 0.0, 0.0]))]);
         assert_eq!(refused(&mut scene, nan), ["q"]);
-        let short = object(&[("p", list(&[1.0, 2.0, 3.0]))]);
+        let short = js_object(&[("p", js_numbers(&[1.0, 2.0, 3.0]))]);
         assert_eq!(
             refused(&mut scene, short),
             ["p"],
             "three numbers are not a quaternion"
         );
-        let text = object(&[("p", JsValue::from_str("i"))]);
+        let text = js_object(&[("p", JsValue::from_str("i"))]);
         assert_eq!(refused(&mut scene, text), ["p"]);
         assert!(scene
             .set_state(JsValue::from_f64(1.0).unchecked_ref())
@@ -948,13 +928,13 @@ mod in_the_browser {
         let state: JsValue = scene.state().into();
         assert_all_close(
             "p unchanged",
-            &numbers(get(&state, "p").unchecked_into()),
+            &to_numbers(js_get(&state, "p").unchecked_into()),
             &components(START_P),
             0.0,
         );
         assert_all_close(
             "q unchanged",
-            &numbers(get(&state, "q").unchecked_into()),
+            &to_numbers(js_get(&state, "q").unchecked_into()),
             &components(START_Q),
             0.0,
         );
@@ -965,10 +945,10 @@ mod in_the_browser {
             .into();
         assert!(refused(&mut scene, zero).is_empty());
         let readouts: JsValue = scene.readouts().into();
-        assert!(get(&readouts, "inverse").is_null(), "0 has no inverse");
+        assert!(js_get(&readouts, "inverse").is_null(), "0 has no inverse");
         assert_all_close(
             "p + 0",
-            &numbers(get(&readouts, "sum").unchecked_into()),
+            &to_numbers(js_get(&readouts, "sum").unchecked_into()),
             &components(START_P),
             0.0,
         );

@@ -577,30 +577,11 @@ fn the_gizmo_is_drawn_in_front_of_the_scene_with_the_axis_handle_where_the_axis_
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
-    use js_sys::{Array, Object, Reflect};
+    use crate::common::browser::{js_get, js_numbers, js_object};
+    use js_sys::Array;
     use quaternion_playground::bindings::AxisAngleScene;
     use wasm_bindgen::{JsCast, JsValue};
     use web_sys::CanvasRenderingContext2d;
-
-    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
-        let o = Object::new();
-        for (k, v) in pairs {
-            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
-        }
-        o.into()
-    }
-
-    fn numbers(values: &[f64]) -> JsValue {
-        values
-            .iter()
-            .map(|v| JsValue::from_f64(*v))
-            .collect::<Array>()
-            .into()
-    }
-
-    fn get(o: &JsValue, k: &str) -> JsValue {
-        Reflect::get(o, &JsValue::from_str(k)).expect("get")
-    }
 
     const CW: f64 = 320.0;
     const CH: f64 = 240.0;
@@ -633,8 +614,8 @@ mod in_the_browser {
         let ctx = canvas();
         let mut scene = AxisAngleScene::new(ctx.clone(), CW, CH, 1.0).expect("a good size");
         // 270deg about y takes p = (1, 0, 0) to (0, 0, 1): both in front of the cube.
-        let patch = object(&[
-            ("axis", numbers(&[0.0, 1.0, 0.0])),
+        let patch = js_object(&[
+            ("axis", js_numbers(&[0.0, 1.0, 0.0])),
             ("angle", JsValue::from_f64(1.5 * PI)),
         ]);
         let refused: Array = scene
@@ -669,7 +650,7 @@ mod in_the_browser {
             .point_axis_at(g.center[0], g.center[1])
             .expect("finite"));
         let state: JsValue = scene.state().into();
-        let axis: Vec<f64> = Array::from(&get(&state, "axis"))
+        let axis: Vec<f64> = Array::from(&js_get(&state, "axis"))
             .iter()
             .map(|v| v.as_f64().expect("a number"))
             .collect();
@@ -680,8 +661,8 @@ mod in_the_browser {
     #[wasm_bindgen_test]
     fn the_class_takes_and_gives_plain_objects_with_the_link_names() {
         let mut scene = AxisAngleScene::new(canvas(), CW, CH, 1.0).expect("a good size");
-        let patch = object(&[
-            ("axis", numbers(&[0.0, 0.0, 2.0])),
+        let patch = js_object(&[
+            ("axis", js_numbers(&[0.0, 0.0, 2.0])),
             ("angle", JsValue::from_f64(2.5 * PI)),
             ("point", JsValue::from_str("abc")),
         ]);
@@ -691,16 +672,20 @@ mod in_the_browser {
             .unchecked_into();
         assert_eq!(refused.length(), 1, "the point is not a list");
         assert_eq!(
-            get(&refused.get(0), "name").as_string().as_deref(),
+            js_get(&refused.get(0), "name").as_string().as_deref(),
             Some("point")
         );
         let state: JsValue = scene.state().into();
-        let axis = Array::from(&get(&state, "axis"));
+        let axis = Array::from(&js_get(&state, "axis"));
         assert_eq!(axis.get(2).as_f64(), Some(2.0), "the axis as given");
-        assert_eq!(get(&state, "angle").as_f64(), Some(2.5 * PI), "not wrapped");
+        assert_eq!(
+            js_get(&state, "angle").as_f64(),
+            Some(2.5 * PI),
+            "not wrapped"
+        );
         let r: JsValue = scene.readouts().into();
-        assert_eq!(get(&r, "secondTurn").as_bool(), Some(true));
-        let q = Array::from(&get(&r, "q"));
+        assert_eq!(js_get(&r, "secondTurn").as_bool(), Some(true));
+        let q = Array::from(&js_get(&r, "q"));
         assert_close(
             "q w",
             q.get(0).as_f64().expect("a number"),

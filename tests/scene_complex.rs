@@ -693,7 +693,8 @@ fn the_records_declare_their_link_names_and_typescript_types() {
 mod in_the_browser {
     use super::*;
     use crate::common::browser::{canvas, pixel};
-    use js_sys::{Array, Object, Reflect};
+    use crate::common::browser::{js_get, js_numbers, js_object};
+    use js_sys::Array;
     use quaternion_playground::bindings::ComplexScene as ComplexSceneClass;
     use quaternion_playground::picture::BACKGROUND;
     use wasm_bindgen::{JsCast, JsValue};
@@ -702,26 +703,6 @@ mod in_the_browser {
         a.iter()
             .zip(b)
             .all(|(x, y)| (*x as i32 - y as i32).abs() <= tol)
-    }
-
-    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
-        let o = Object::new();
-        for (k, v) in pairs {
-            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
-        }
-        o.into()
-    }
-
-    fn get(o: &JsValue, k: &str) -> JsValue {
-        Reflect::get(o, &JsValue::from_str(k)).expect("get")
-    }
-
-    fn numbers(values: &[f64]) -> JsValue {
-        values
-            .iter()
-            .map(|v| JsValue::from_f64(*v))
-            .collect::<Array>()
-            .into()
     }
 
     fn set_state(scene: &mut ComplexSceneClass, patch: &JsValue) -> Array {
@@ -751,7 +732,7 @@ mod in_the_browser {
         let moved = pixel(&ctx, 200.0, 131.0);
         assert!(near(moved, Z1_COLOR, 12), "z1 now at 0.5i: {moved:?}");
         let state: JsValue = scene.state().into();
-        let z1: Array = get(&state, "z1").unchecked_into();
+        let z1: Array = js_get(&state, "z1").unchecked_into();
         assert_eq!(
             (z1.get(0).as_f64(), z1.get(1).as_f64()),
             (Some(0.0), Some(0.5))
@@ -767,9 +748,9 @@ mod in_the_browser {
     fn the_scene_class_takes_and_gives_plain_objects_with_the_link_names() {
         let ctx = canvas(W as u32, H as u32);
         let mut scene = ComplexSceneClass::new(ctx, W, H, 1.0).expect("a scene");
-        let patch = object(&[
-            ("z1", numbers(&[-4.0, 3.0])),
-            ("z2", numbers(&[1.0, -2.0])),
+        let patch = js_object(&[
+            ("z1", js_numbers(&[-4.0, 3.0])),
+            ("z2", js_numbers(&[1.0, -2.0])),
             ("turns", JsValue::from_f64(5.0)),
             ("selected", JsValue::from_str("z2")),
             ("sum", JsValue::FALSE),
@@ -777,38 +758,44 @@ mod in_the_browser {
         assert_eq!(set_state(&mut scene, &patch).length(), 0);
         let state: JsValue = scene.state().into();
         assert_eq!(
-            get(&state, "turns").as_f64(),
+            js_get(&state, "turns").as_f64(),
             Some(5.0),
             "the turns as given"
         );
-        assert_eq!(get(&state, "selected").as_string().as_deref(), Some("z2"));
-        assert_eq!(get(&state, "sum").as_bool(), Some(false));
+        assert_eq!(
+            js_get(&state, "selected").as_string().as_deref(),
+            Some("z2")
+        );
+        assert_eq!(js_get(&state, "sum").as_bool(), Some(false));
         let r: JsValue = scene.readouts().into();
         // (-4 + 3i)(1 - 2i) = (-4 + 6) + (8 + 3)i = 2 + 11i; five turns: z1 (-i)^5 = z1 (-i) = 3 + 4i.
-        let product: Array = get(&r, "product").unchecked_into();
+        let product: Array = js_get(&r, "product").unchecked_into();
         assert_eq!(
             (product.get(0).as_f64(), product.get(1).as_f64()),
             (Some(2.0), Some(11.0))
         );
-        let before: Array = get(&r, "before").unchecked_into();
+        let before: Array = js_get(&r, "before").unchecked_into();
         assert_eq!(
             (before.get(0).as_f64(), before.get(1).as_f64()),
             (Some(3.0), Some(4.0))
         );
-        assert_eq!(get(&get(&r, "terms"), "denominator").as_f64(), Some(5.0));
-        assert!(get(&r, "quotientError").is_null());
+        assert_eq!(
+            js_get(&js_get(&r, "terms"), "denominator").as_f64(),
+            Some(5.0)
+        );
+        assert!(js_get(&r, "quotientError").is_null());
         // z1 multiplied by i through the class: (-4 + 3i) i = -3 - 4i, six turns.
         scene.multiply_z1_by_i().expect("a turn");
         let state: JsValue = scene.state().into();
-        assert_eq!(get(&state, "turns").as_f64(), Some(6.0));
+        assert_eq!(js_get(&state, "turns").as_f64(), Some(6.0));
     }
 
     #[wasm_bindgen_test]
     fn a_bad_value_is_refused_by_name_and_a_non_object_throws() {
         let ctx = canvas(W as u32, H as u32);
         let mut scene = ComplexSceneClass::new(ctx, W, H, 1.0).expect("a scene");
-        let patch = object(&[
-            ("z1", numbers(&[f64::NAN, 0.0])),
+        let patch = js_object(&[
+            ("z1", js_numbers(&[f64::NAN, 0.0])),
             ("sum", JsValue::from_str("yes")),
             ("selected", JsValue::from_str("z3")),
             ("product", JsValue::FALSE),
@@ -816,18 +803,18 @@ mod in_the_browser {
         let refused = set_state(&mut scene, &patch);
         let names: Vec<String> = refused
             .iter()
-            .map(|r| get(&r, "name").as_string().expect("a name"))
+            .map(|r| js_get(&r, "name").as_string().expect("a name"))
             .collect();
         assert_eq!(names, ["sum", "z1", "selected"]);
         assert_eq!(
-            get(&refused.get(0), "message").as_string().as_deref(),
+            js_get(&refused.get(0), "message").as_string().as_deref(),
             Some("expected true or false, got a text")
         );
         let state: JsValue = scene.state().into();
-        let z1: Array = get(&state, "z1").unchecked_into();
+        let z1: Array = js_get(&state, "z1").unchecked_into();
         assert_eq!(z1.get(0).as_f64(), Some(2.0), "z1 stays");
         assert_eq!(
-            get(&state, "product").as_bool(),
+            js_get(&state, "product").as_bool(),
             Some(false),
             "the rest applies"
         );

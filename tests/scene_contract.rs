@@ -212,22 +212,11 @@ mod benchmark {
 
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
-    use js_sys::{Array, Object, Reflect};
+    use crate::common::browser::{js_get, js_object};
+    use js_sys::Array;
     use quaternion_playground::bindings::SlerpScene;
     use wasm_bindgen::{JsCast, JsValue};
     use wasm_bindgen_test::*;
-
-    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
-        let o = Object::new();
-        for (k, v) in pairs {
-            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
-        }
-        o.into()
-    }
-
-    fn get(o: &JsValue, k: &str) -> JsValue {
-        Reflect::get(o, &JsValue::from_str(k)).expect("get")
-    }
 
     #[wasm_bindgen_test]
     fn a_scene_class_takes_and_gives_plain_objects_with_the_link_names() {
@@ -237,7 +226,7 @@ mod in_the_browser {
             .iter()
             .map(|v| JsValue::from_f64(*v))
             .collect();
-        let patch = object(&[
+        let patch = js_object(&[
             ("start", start.into()),
             ("t", JsValue::from_f64(0.25)),
             ("shortest", JsValue::FALSE),
@@ -248,9 +237,9 @@ mod in_the_browser {
             .unchecked_into();
         assert_eq!(refused.length(), 0);
         let state: JsValue = scene.state().into();
-        assert_eq!(get(&state, "t").as_f64(), Some(0.25));
-        assert_eq!(get(&state, "shortest").as_bool(), Some(false));
-        let given: Array = get(&state, "start").unchecked_into();
+        assert_eq!(js_get(&state, "t").as_f64(), Some(0.25));
+        assert_eq!(js_get(&state, "shortest").as_bool(), Some(false));
+        let given: Array = js_get(&state, "start").unchecked_into();
         assert_eq!(
             given.get(0).as_f64(),
             Some(2.0),
@@ -262,15 +251,15 @@ mod in_the_browser {
             "the angle as given, not wrapped"
         );
         let readouts: JsValue = scene.readouts().into();
-        assert_eq!(get(&readouts, "t").as_f64(), Some(0.25));
-        assert!(Array::is_array(&get(&readouts, "slerpPower")));
+        assert_eq!(js_get(&readouts, "t").as_f64(), Some(0.25));
+        assert!(Array::is_array(&js_get(&readouts, "slerpPower")));
     }
 
     #[wasm_bindgen_test]
     fn a_value_of_the_wrong_type_is_refused_by_name_and_a_non_object_throws() {
         let ctx = crate::common::browser::canvas(200, 200);
         let mut scene = SlerpScene::new(ctx, 200.0, 200.0, 1.0).expect("scene");
-        let patch = object(&[
+        let patch = js_object(&[
             ("t", JsValue::from_str("abc")),
             ("follow", JsValue::from_str("nlerp")),
         ]);
@@ -280,15 +269,15 @@ mod in_the_browser {
             .unchecked_into();
         assert_eq!(refused.length(), 1);
         let r = refused.get(0);
-        assert_eq!(get(&r, "name").as_string().as_deref(), Some("t"));
+        assert_eq!(js_get(&r, "name").as_string().as_deref(), Some("t"));
         assert_eq!(
-            get(&r, "message").as_string().as_deref(),
+            js_get(&r, "message").as_string().as_deref(),
             Some("expected a number, got a text")
         );
         let state: JsValue = scene.state().into();
-        assert_eq!(get(&state, "t").as_f64(), Some(0.3), "t stays");
+        assert_eq!(js_get(&state, "t").as_f64(), Some(0.3), "t stays");
         assert_eq!(
-            get(&state, "follow").as_string().as_deref(),
+            js_get(&state, "follow").as_string().as_deref(),
             Some("nlerp"),
             "the rest applies"
         );

@@ -506,18 +506,11 @@ fn the_records_declare_their_link_names_and_typescript_types() {
 mod in_the_browser {
     use super::*;
     use crate::common::browser::{canvas, pixel};
-    use js_sys::{Array, Object, Reflect};
+    use crate::common::browser::{js_get, js_object, to_numbers};
+    use js_sys::Array;
     use quaternion_playground::bindings::ConventionsScene;
     use quaternion_playground::renderer::BACKGROUND;
     use wasm_bindgen::{JsCast, JsValue};
-
-    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
-        let o = Object::new();
-        for (k, v) in pairs {
-            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
-        }
-        o.into()
-    }
 
     fn numbers_js(values: &[f64]) -> JsValue {
         values
@@ -525,17 +518,6 @@ mod in_the_browser {
             .map(|v| JsValue::from_f64(*v))
             .collect::<Array>()
             .into()
-    }
-
-    fn get(o: &JsValue, k: &str) -> JsValue {
-        Reflect::get(o, &JsValue::from_str(k)).expect("get")
-    }
-
-    fn numbers(values: js_sys::Array) -> Vec<f64> {
-        values
-            .iter()
-            .map(|v| v.as_f64().unwrap_or(f64::NAN))
-            .collect()
     }
 
     /// Where the scene draws the world point `p` (its camera, origin moved down).
@@ -551,7 +533,7 @@ mod in_the_browser {
             .map_err(|_| "new")
             .expect("a scene");
         // v along the axis (z), so nothing is drawn over the x and y axes' outer parts.
-        let patch = object(&[
+        let patch = js_object(&[
             ("axis", numbers_js(&[0.0, 0.0, 1.0])),
             ("vector", numbers_js(&[0.0, 0.0, 0.5])),
         ]);
@@ -561,7 +543,7 @@ mod in_the_browser {
             .expect("ok")
             .unchecked_into();
         assert_eq!(refused.length(), 0);
-        let zero = object(&[("axis", numbers_js(&[0.0, 0.0, 0.0]))]);
+        let zero = js_object(&[("axis", numbers_js(&[0.0, 0.0, 0.0]))]);
         let refused: Array = scene
             .set_state(zero.unchecked_ref())
             .map_err(|_| "an object")
@@ -569,7 +551,7 @@ mod in_the_browser {
             .unchecked_into();
         assert_eq!(refused.length(), 1, "the zero axis");
         assert_eq!(
-            get(&refused.get(0), "name").as_string().as_deref(),
+            js_get(&refused.get(0), "name").as_string().as_deref(),
             Some("axis")
         );
         scene.draw().map_err(|_| "draw").expect("drawing works");
@@ -586,13 +568,13 @@ mod in_the_browser {
         let state: JsValue = scene.state().into();
         assert_all_close(
             "the axis stayed z, as given",
-            &numbers(get(&state, "axis").unchecked_into()),
+            &to_numbers(js_get(&state, "axis").unchecked_into()),
             &[0.0, 0.0, 1.0],
             0.0,
         );
         let r: JsValue = scene.readouts().into();
-        let m = numbers(get(&r, "rowMatrix").unchecked_into());
-        let c = numbers(get(&r, "columnMatrix").unchecked_into());
+        let m = to_numbers(js_get(&r, "rowMatrix").unchecked_into());
+        let c = to_numbers(js_get(&r, "columnMatrix").unchecked_into());
         for r in 0..4 {
             for k in 0..4 {
                 assert_close(

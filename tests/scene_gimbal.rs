@@ -729,34 +729,15 @@ mod contract {
 mod in_the_browser {
     use super::*;
     use crate::common::browser::{canvas, pixel};
-    use js_sys::{Array, Object, Reflect};
+    use crate::common::browser::{js_get, js_numbers, js_object};
+    use js_sys::Array;
     use quaternion_playground::bindings::GimbalScene;
     use quaternion_playground::picture::BACKGROUND;
     use wasm_bindgen::{JsCast, JsValue};
 
-    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
-        let o = Object::new();
-        for (k, v) in pairs {
-            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
-        }
-        o.into()
-    }
-
-    fn get(o: &JsValue, k: &str) -> JsValue {
-        Reflect::get(o, &JsValue::from_str(k)).expect("get")
-    }
-
-    fn numbers(values: &[f64]) -> JsValue {
-        values
-            .iter()
-            .map(|v| JsValue::from_f64(*v))
-            .collect::<Array>()
-            .into()
-    }
-
     fn set(scene: &mut GimbalScene, patch: &[(&str, JsValue)]) -> Array {
         scene
-            .set_state(object(patch).unchecked_ref())
+            .set_state(js_object(patch).unchecked_ref())
             .map_err(|_| "setState")
             .expect("an object")
             .unchecked_into()
@@ -774,8 +755,8 @@ mod in_the_browser {
             &mut scene,
             &[
                 ("euler", JsValue::from_str("XYZ")),
-                ("angles", numbers(&[0.0, 0.0, 0.0])),
-                ("camera", numbers(&[FRAC_PI_2, 0.0])),
+                ("angles", js_numbers(&[0.0, 0.0, 0.0])),
+                ("camera", js_numbers(&[FRAC_PI_2, 0.0])),
             ],
         );
         assert_eq!(refused.length(), 0);
@@ -798,13 +779,13 @@ mod in_the_browser {
         let refused = set(
             &mut scene,
             &[
-                ("angles", numbers(&[f64::NAN, 0.0, 0.0])),
+                ("angles", js_numbers(&[f64::NAN, 0.0, 0.0])),
                 ("euler", JsValue::from_str("nope")),
             ],
         );
         let names: Vec<String> = refused
             .iter()
-            .map(|r| get(&r, "name").as_string().unwrap_or_default())
+            .map(|r| js_get(&r, "name").as_string().unwrap_or_default())
             .collect();
         assert_eq!(
             names,
@@ -812,7 +793,7 @@ mod in_the_browser {
             "NaN and an unknown order refused"
         );
         let state: JsValue = scene.state().into();
-        assert_eq!(get(&state, "euler").as_string().as_deref(), Some("XYZ"));
+        assert_eq!(js_get(&state, "euler").as_string().as_deref(), Some("XYZ"));
     }
 
     #[wasm_bindgen_test]
@@ -823,26 +804,29 @@ mod in_the_browser {
             .expect("a scene");
         set(
             &mut scene,
-            &[("angles", numbers(&[deg(390.0), deg(90.0), 0.0]))],
+            &[("angles", js_numbers(&[deg(390.0), deg(90.0), 0.0]))],
         );
         let state: JsValue = scene.state().into();
-        let angles: Array = get(&state, "angles").unchecked_into();
+        let angles: Array = js_get(&state, "angles").unchecked_into();
         assert_eq!(
             angles.get(0).as_f64(),
             Some(deg(390.0)),
             "as given, not wrapped"
         );
         let r: JsValue = scene.readouts().into();
-        assert_eq!(get(&r, "lock").as_string().as_deref(), Some("locked"));
-        assert!(get(&r, "turn").is_null(), "no turn yet");
-        let rings: Array = get(&r, "rings").unchecked_into();
-        assert_eq!(get(&rings.get(0), "axis").as_string().as_deref(), Some("Y"));
+        assert_eq!(js_get(&r, "lock").as_string().as_deref(), Some("locked"));
+        assert!(js_get(&r, "turn").is_null(), "no turn yet");
+        let rings: Array = js_get(&r, "rings").unchecked_into();
+        assert_eq!(
+            js_get(&rings.get(0), "axis").as_string().as_deref(),
+            Some("Y")
+        );
         scene
             .turn_by_quaternion(None)
             .map_err(|_| "turn")
             .expect("finite");
         let r: JsValue = scene.readouts().into();
-        let jumps: Array = get(&get(&r, "turn"), "jumps").unchecked_into();
+        let jumps: Array = js_get(&js_get(&r, "turn"), "jumps").unchecked_into();
         assert_close(
             "jump of a",
             jumps.get(0).as_f64().unwrap_or(0.0),

@@ -843,7 +843,8 @@ mod contract {
 #[cfg(target_arch = "wasm32")]
 mod in_the_browser {
     use super::*;
-    use js_sys::{Array, Object, Reflect};
+    use crate::common::browser::{js_get, js_object};
+    use js_sys::Array;
     use quaternion_playground::bindings::ProsConsScene;
     use quaternion_playground::renderer::BACKGROUND;
     use wasm_bindgen::{JsCast, JsValue};
@@ -889,22 +890,10 @@ mod in_the_browser {
         assert!(blue > 200, "matrix blue pixels: {blue}");
     }
 
-    fn object(pairs: &[(&str, JsValue)]) -> JsValue {
-        let o = Object::new();
-        for (k, v) in pairs {
-            Reflect::set(&o, &JsValue::from_str(k), v).expect("set");
-        }
-        o.into()
-    }
-
-    fn get(o: &JsValue, k: &str) -> JsValue {
-        Reflect::get(o, &JsValue::from_str(k)).expect("get")
-    }
-
     /// `readouts().errors[name]`.
     fn error(scene: &ProsConsScene, name: &str) -> f64 {
         let readouts: JsValue = scene.readouts().into();
-        get(&get(&readouts, "errors"), name)
+        js_get(&js_get(&readouts, "errors"), name)
             .as_f64()
             .expect("a number")
     }
@@ -912,13 +901,13 @@ mod in_the_browser {
     /// `setState(patch)`: the names refused.
     fn set(scene: &mut ProsConsScene, patch: &[(&str, JsValue)]) -> Vec<String> {
         let refused: Array = scene
-            .set_state(object(patch).unchecked_ref())
+            .set_state(js_object(patch).unchecked_ref())
             .map_err(|_| "an object")
             .expect("an object")
             .unchecked_into();
         refused
             .iter()
-            .map(|r| get(&r, "name").as_string().expect("a name"))
+            .map(|r| js_get(&r, "name").as_string().expect("a name"))
             .collect()
     }
 
@@ -951,7 +940,7 @@ mod in_the_browser {
             .expect("a scene");
         let errors = |scene: &ProsConsScene| {
             let r: JsValue = scene.readouts().into();
-            js_sys::JSON::stringify(&get(&r, "errors")).expect("json")
+            js_sys::JSON::stringify(&js_get(&r, "errors")).expect("json")
         };
         let before = errors(&scene);
         let axis: Array = [0.0, 0.0, 0.0]
@@ -970,7 +959,7 @@ mod in_the_browser {
         assert!(set(&mut scene, &[("steps", "1000".into())]).is_empty());
         assert_eq!(error(&scene, "steps"), 1e3);
         let state: JsValue = scene.state().into();
-        assert_eq!(get(&state, "steps").as_string().as_deref(), Some("1000"));
+        assert_eq!(js_get(&state, "steps").as_string().as_deref(), Some("1000"));
         assert!(scene.set_state(JsValue::NULL.unchecked_ref()).is_err());
     }
 }

@@ -169,6 +169,34 @@ pub mod browser {
             .data();
         [data[0], data[1], data[2]]
     }
+
+    /// A plain JS object with these fields, as a page passes to `setState`.
+    pub fn js_object(pairs: &[(&str, wasm_bindgen::JsValue)]) -> wasm_bindgen::JsValue {
+        let o = js_sys::Object::new();
+        for (k, v) in pairs {
+            js_sys::Reflect::set(&o, &wasm_bindgen::JsValue::from_str(k), v).expect("set");
+        }
+        o.into()
+    }
+
+    /// Field `k` of a JS object.
+    pub fn js_get(o: &wasm_bindgen::JsValue, k: &str) -> wasm_bindgen::JsValue {
+        js_sys::Reflect::get(o, &wasm_bindgen::JsValue::from_str(k)).expect("get")
+    }
+
+    /// A JS array of numbers.
+    pub fn js_numbers(values: &[f64]) -> wasm_bindgen::JsValue {
+        values
+            .iter()
+            .map(|v| wasm_bindgen::JsValue::from_f64(*v))
+            .collect::<js_sys::Array>()
+            .into()
+    }
+
+    /// A JS array of numbers as a `Vec` (NaN for anything that is not a number).
+    pub fn to_numbers(a: js_sys::Array) -> Vec<f64> {
+        a.iter().map(|v| v.as_f64().unwrap_or(f64::NAN)).collect()
+    }
 }
 
 /// The strings of a frame's text labels, in drawing order.
