@@ -1,4 +1,4 @@
-//! Scene 5, interpolation: lerp, nlerp and slerp between two orientations, checked against the
+//! The interpolation scene (`slerp`): lerp, nlerp and slerp between two orientations, checked against the
 //! lecture's formulas worked by hand (derivations in the comments) and against glam as an
 //! oracle; in Chromium also the pixels the scene class draws.
 

@@ -1,4 +1,4 @@
-// End-to-end tests of scene 3, axis-angle rotation (#axis-angle), in headless Chromium:
+// End-to-end tests of the axis-angle rotation scene (#axis-angle), in headless Chromium:
 // it loads with no problems and plays; Pause stops the picture; Reset gives angle 0 where the
 // red, green, blue and yellow axes all show; the presets give the lecture's classic cases (the
 // numbers derived by hand here, and checked against the core loaded in node); typed values in

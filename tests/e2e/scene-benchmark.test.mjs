@@ -1,4 +1,4 @@
-// End-to-end test of scene 8, the benchmark: before a run the chart shows the peers' empty
+// End-to-end test of the benchmark scene: before a run the chart shows the peers' empty
 // tracks; a small run (N = 64) loads the JS peer libraries lazily, measures every peer, checks
 // every result against the f64 reference, draws amber (WASM) and blue (JS) bars and reports the
 // speed-up; the readout's speed-up equals the ratio of the measured times; the libraries are

@@ -1,4 +1,4 @@
-// End-to-end tests of scene 8, the calculator (#calculator), in headless Chromium: typing an
+// End-to-end tests of the calculator scene (#calculator), in headless Chromium: typing an
 // expression shows its result in both component orders and its working; bad input is underlined
 // where it is wrong and the last good result stays; the scene's p and q are known by name.
 // Expected numbers are derived by hand (formula 5.10 of the lecture, the complex quotient).
@@ -27,7 +27,7 @@ async function typeSource(page, text) {
   await box.pressSequentially(text, { delay: 5 });
 }
 
-describe('scene 8: the calculator', () => {
+describe('the calculator scene', () => {
   test('typing the worked example shows (-60, 12, 30, 24) in both orders and the working by (5.10)', async () => {
     const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#calculator`);
     try {

@@ -1,4 +1,4 @@
-// End-to-end tests of scene 4, Conventions, in headless Chromium: the settings chosen here
+// End-to-end tests of the conventions scene, in headless Chromium: the settings chosen here
 // change the readouts of every scene (checked on the axis-angle scene); R_q v and v R_q^T give
 // the same v' as the core computes it independently in node; bad input shows a message beside
 // its field and keeps the last good state; presets; orbiting the picture by dragging.

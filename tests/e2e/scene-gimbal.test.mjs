@@ -1,4 +1,4 @@
-// Scene 6, gimbal lock, in Chromium: typing an angle, the lock preset, a quaternion turn, the
+// The gimbal-lock scene in Chromium: typing an angle, the lock preset, a quaternion turn, the
 // interpolation preset and the t slider give the numbers the core computes (checked here against
 // the built web/pkg in node and by hand); bad typed values are refused beside the field.
 import { after, before, test } from 'node:test';

@@ -1,4 +1,4 @@
-// End-to-end tests of scene 5, interpolation (#slerp), in headless Chromium: presets, the t
+// End-to-end tests of the interpolation scene (#slerp), in headless Chromium: presets, the t
 // slider, typed orientations, the shortest-path checkbox and dragging change the readouts to
 // the values worked by hand from the lecture's formulas (or computed by the core's own free
 // functions, imported here in node); bad typed values get a message beside the field and the
@@ -34,7 +34,7 @@ async function open(options) {
 const preset = (page, name) => page.locator('.presets button', { hasText: name }).click();
 const fieldMessage = (page, name) => page.locator(`[data-field="${name}"] ~ .field-message`).textContent();
 
-describe('scene 5: interpolation', () => {
+describe('the interpolation scene', () => {
   test('loads with no problems and draws the sphere and the speed plot', async () => {
     const { context, page, problems } = await open();
     try {
