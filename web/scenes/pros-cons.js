@@ -114,7 +114,8 @@ const named = (i) => ({ scene }) => ({ q: scene.readouts().named[i].q });
 
 export default defineScene({
   id: 'pros-cons',
-  title: 'Pros and cons: memory, drift, readability',
+  title: 'Pros and cons',
+  heading: 'Pros and cons: memory, drift, readability',
   summary: 'memory 4 vs 9 vs 16 floats, f32 drift, and why q is hard to read',
   intro: "The lecture's list, measured: the memory of the real types, the drift of many small f32 rotations, and a quaternion beside its meaning. Drag the picture to turn the cube.",
   canvasLabel:
