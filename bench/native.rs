@@ -1,4 +1,4 @@
-//! Native timings of the f32 batch kernels (crate/batch.rs, glam on SSE2) and of plain glam
+//! Native timings of the f32 batch kernels (kernels/lib.rs, glam on SSE2) and of plain glam
 //! loops, for `make bench`: the same workloads and method as the browser page
 //! (web/lib/bench-suite.js). `cargo bench --bench native -- --json bench/native.json`.
 //!
