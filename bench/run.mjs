@@ -17,7 +17,7 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import { execSync } from 'node:child_process';
 
-import { buildDist, launchBrowser, loadVite, repoDir, startPreview, webDir, checkPackage } from '../tests/e2e/server.mjs';
+import { buildDist, launchBrowser, repoDir, startPreview, webDir, checkPackage } from '../tests/e2e/server.mjs';
 import { PAGES, SLOW4G, loadTable, measureBuilds, waterfallTable } from './load.mjs';
 
 const quick = process.argv.includes('--quick');
@@ -69,19 +69,8 @@ function machine() {
 }
 
 async function buildWithBenchPage(outDir) {
-  const vite = await loadVite();
-  await vite.build({
-    root: webDir,
-    configFile: path.join(webDir, 'vite.config.js'),
-    logLevel: 'warn',
-    clearScreen: false,
-    build: {
-      outDir,
-      emptyOutDir: true,
-      // Added to the inputs of vite.config.js (merged).
-      rolldownOptions: { input: { bench: path.join(webDir, 'bench.html') } },
-    },
-  });
+  // Added to the inputs of vite.config.js (merged).
+  await buildDist(outDir, { build: { rolldownOptions: { input: { bench: path.join(webDir, 'bench.html') } } } });
 }
 
 /** The JS a visitor of index.html loads before the first frame: the entry and its preloads. */

@@ -19,7 +19,7 @@ import http from 'node:http';
 import os from 'node:os';
 import path from 'node:path';
 
-import { launchBrowser, loadVite, repoDir, webDir } from './server.mjs';
+import { buildDist, launchBrowser, repoDir, webDir } from './server.mjs';
 import { startStaticServer } from './static-server.mjs';
 import { VIEWPORT, canvasStats } from './harness.mjs';
 
@@ -173,13 +173,7 @@ describe('offline after one visit', () => {
     const secondDir = fs.mkdtempSync(path.join(os.tmpdir(), 'qp-second-build-'));
     const { context, page, problems } = await newPage();
     try {
-      const vite = await loadVite();
-      await vite.build({
-        root: webDir,
-        configFile: path.join(webDir, 'vite.config.js'),
-        logLevel: 'warn',
-        clearScreen: false,
-        build: { outDir: secondDir, emptyOutDir: true },
+      await buildDist(secondDir, {
         plugins: [
           {
             name: 'second-build',

@@ -95,15 +95,19 @@ export async function startDevServer() {
   return { url: listeningUrl(server.httpServer), close: () => server.close() };
 }
 
-/** `vite build` into `outDir` (outside the repository, so the test leaves web/dist alone). */
-export async function buildDist(outDir) {
+/**
+ * `vite build` into `outDir` (outside the repository, so the test leaves web/dist alone), with
+ * `build` options and `plugins` merged into vite.config.js's (the bench page, a changed build).
+ */
+export async function buildDist(outDir, { build = {}, plugins = [] } = {}) {
   const vite = await loadVite();
   await vite.build({
     root: webDir,
     configFile: path.join(webDir, 'vite.config.js'),
     logLevel: 'warn',
     clearScreen: false,
-    build: { outDir, emptyOutDir: true },
+    build: { outDir, emptyOutDir: true, ...build },
+    plugins,
   });
 }
 

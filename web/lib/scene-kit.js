@@ -326,10 +326,13 @@ function mountScene(spec, root, settings) {
   return Object.defineProperties(instance, Object.getOwnPropertyDescriptors(extra.expose ?? {}));
 }
 
+/** Numbers the ids of the kit's labelled inputs (unique on a page with several scenes). */
+let nextId = 0;
+
 /** One control of a declaration, bound to the kit: `{ element, show(state, readouts) }`. */
 function buildControl(c, kit) {
   const { f, change, settings } = kit;
-  const id = (name) => `${kit.ui.canvas.id || 'scene'}-${name}-${Math.random().toString(36).slice(2, 8)}`;
+  const id = (name) => `kit-${name}-${++nextId}`;
   if (c.type === 'custom') return c.build(kit);
   if (c.type === 'slider') {
     const s = slider({
