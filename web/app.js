@@ -1,11 +1,12 @@
 // Quaternion Playground: the shell. Loads the WASM core, lists the scenes in the lecture's
 // order, mounts the one named in the address (index.html#slerp, or with its state,
 // index.html#slerp?v=1&t=0.3&...: see lib/state.js), keeps the address in step with the
-// scene's state, and steps through the scenes like slides (PageUp/PageDown, or the arrow keys
-// outside a control).
+// scene's state, keeps each scene's state while you page away and back, and steps through the
+// scenes like slides (the presenter's keys: lib/presenter.js).
 import init, * as core from './pkg/quaternion_playground.js';
 import { el, errorText } from './lib/dom.js';
-import { quote, describeParams } from './lib/state.js';
+import { quote, describeParams, SETTING_PARAMS } from './lib/state.js';
+import { presenter } from './lib/presenter.js';
 import { createSettings } from './lib/settings.js';
 import { hostScene } from './lib/host.js';
 import { SCENES } from './scenes/index.js';
@@ -15,10 +16,11 @@ import { startOffline } from './lib/offline.js';
 const nav = document.getElementById('scene-nav');
 const root = document.getElementById('scene-root');
 const status = document.getElementById('app-status');
-const lectureToggle = document.getElementById('lecture-toggle');
 
 const settings = createSettings({ persist: true });
 let current = null; // { scene, host, instance }
+/** Each scene's own link parameters when it was left (not the settings): shown again on return. */
+const left = new Map();
 
 /** The scene id and the link parameters of the address: `#slerp?v=1&t=0.3`. */
 function parseHash() {
@@ -41,6 +43,7 @@ function mount(scene, query) {
   }
   if (current) {
     try {
+      if (current.host) left.set(current.scene.id, ownParams(current.host.link()));
       current.host?.unmount();
     } catch (err) {
       console.error(err);
@@ -60,9 +63,15 @@ function mount(scene, query) {
       share: { base: new URL('.', location.href).href },
       onChange: (link) => history.replaceState(null, '', `#${scene.id}?${link}`),
     });
+    window.scrollTo(0, 0); // every scene opens at its top
     current.host = host;
     current.instance = host.instance;
     if (query !== null) host.load(new URLSearchParams(query));
+    else if (left.has(scene.id)) {
+      // Back to a scene left earlier: its state then (until Reset or a new link).
+      host.update(new URLSearchParams(left.get(scene.id)));
+      history.replaceState(null, '', `#${scene.id}?${host.link()}`);
+    }
   } catch (err) {
     root.replaceChildren(el('p', { class: 'message has-message', role: 'alert' }, `This scene could not start: ${errorText(err)}`));
     console.error(err);
@@ -81,6 +90,13 @@ function route() {
   }
 }
 
+/** A link without the settings (they belong to the page, not to the scene left). */
+function ownParams(link) {
+  const params = new URLSearchParams(link);
+  for (const name of Object.keys(SETTING_PARAMS)) params.delete(name);
+  return params.toString();
+}
+
 function step(delta) {
   const index = SCENES.indexOf(current?.scene ?? SCENES[0]);
   const next = SCENES[Math.min(SCENES.length - 1, Math.max(0, index + delta))];
@@ -89,28 +105,6 @@ function step(delta) {
     route(); // at once, not on the later hashchange event (which then finds the scene mounted)
     /** @type {HTMLElement | null} */ (root.querySelector('.scene-title'))?.focus({ preventScroll: true });
   }
-}
-
-function isControl(target) {
-  return target instanceof Element && !!target.closest('input, textarea, select, button, canvas, [contenteditable], [role="slider"]');
-}
-
-document.addEventListener('keydown', (e) => {
-  if (e.altKey || e.ctrlKey || e.metaKey) return;
-  // In a text box PageUp/PageDown move through the text, not through the scenes.
-  if (e.target instanceof Element && e.target.closest('textarea, [contenteditable]')) return;
-  if (e.key === 'PageDown' || (e.key === 'ArrowRight' && !isControl(e.target))) {
-    e.preventDefault();
-    step(1);
-  } else if (e.key === 'PageUp' || (e.key === 'ArrowLeft' && !isControl(e.target))) {
-    e.preventDefault();
-    step(-1);
-  }
-});
-
-function applyLecture(s) {
-  document.documentElement.classList.toggle('lecture', s.lecture);
-  lectureToggle.setAttribute('aria-pressed', String(s.lecture));
 }
 
 async function main() {
@@ -122,9 +116,7 @@ async function main() {
       SCENES.map((scene, i) => el('li', {}, el('a', { href: `#${scene.id}`, dataset: { scene: scene.id } }, el('span', { class: 'nav-number' }, `${i + 1}`), el('span', { class: 'nav-title' }, scene.title)))),
     ),
   );
-  lectureToggle.addEventListener('click', () => settings.set({ lecture: !settings.get().lecture }));
-  settings.subscribe(applyLecture);
-  applyLecture(settings.get());
+  presenter({ settings, step, scene: () => current?.instance ?? null });
   window.addEventListener('hashchange', route);
   route();
   // For the end-to-end tests: which scene is mounted, and how much memory the WASM core uses.

@@ -176,7 +176,7 @@ describe('the core owns the state', () => {
       const shown = await page.evaluate(() => window.__qp.instance.getState());
       assert.deepEqual(shown, still, `${id}: the page shows exactly the core's defaults`);
       const params = await page.evaluate((id) => window.__qp.describe(id), id);
-      for (const p of params.filter((p) => !['order', 'unit', 'digits', 'lecture'].includes(p.name))) {
+      for (const p of params.filter((p) => !['order', 'unit', 'digits', 'lecture', 'theme'].includes(p.name))) {
         assert.deepEqual(p.fallback, defaults[p.name], `${id}: the link's default of ${p.name} is the core's`);
       }
       // A link that changes every parameter, then Reset: the core's defaults again (paused).

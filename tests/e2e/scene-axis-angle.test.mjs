@@ -353,7 +353,7 @@ describe('axis-angle scene', () => {
       });
       await sleep(100);
       await screenshot(page, 'axis-angle-lecture');
-      await page.click('#lecture-toggle');
+      await page.click('#lecture-exit');
       await assertNoProblems(page, problems, 'reduced motion and screenshots');
     } finally {
       await context.close();

@@ -208,8 +208,9 @@ describe('the Conventions scene', () => {
       assert.ok(await page.locator('[data-choice="order"][value="xyzw"]').isChecked(), 'the choice is shown on return');
       await page.getByRole('button', { name: 'Reset settings to defaults' }).click();
       assert.ok(await page.locator('[data-choice="order"][value="wxyz"]').isChecked());
-      assert.equal(await readout(page, 'q'), '(w, x, y, z) = (0.8660, 0.1667, 0.3333, 0.3333)');
-      assert.equal(await readout(page, 'angle θ'), '1.0472 rad');
+      // The scene kept the state it was left with (90° about z): by hand (cos 45°, 0, 0, sin 45°).
+      assert.equal(await readout(page, 'q'), '(w, x, y, z) = (0.7071, 0.0000, 0.0000, 0.7071)');
+      assert.equal(await readout(page, 'angle θ'), '1.5708 rad');
       await assertNoProblems(page, problems, 'settings');
     } finally {
       await context.close();

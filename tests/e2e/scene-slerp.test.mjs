@@ -28,6 +28,8 @@ async function open(options) {
   // Stop Play so the readouts hold still.
   const play = page.getByRole('button', { name: /^(Play|Pause)$/ });
   if ((await play.textContent()) === 'Pause') await play.click();
+  // The click scrolled Play (under the picture) into view: back to the top, picture in view.
+  await page.evaluate(() => window.scrollTo(0, 0));
   return { context, page, problems };
 }
 

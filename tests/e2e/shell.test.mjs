@@ -157,7 +157,7 @@ describe('the shell', () => {
       const large = await size();
       assert.ok(large > normal * 1.2, `font size ${normal}px -> ${large}px`);
       await screenshot(page, `${scenes[0]}-lecture`);
-      await page.click('#lecture-toggle');
+      await page.click('#lecture-exit');
       await assertNoProblems(page, problems, 'lecture mode');
     } finally {
       await context.close();

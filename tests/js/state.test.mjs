@@ -23,7 +23,7 @@ const SCENE = {
 };
 
 /** The settings every scene carries, at their defaults. */
-const SETTINGS_DEFAULTS = { order: 'wxyz', unit: 'rad', digits: 4, lecture: false };
+const SETTINGS_DEFAULTS = { order: 'wxyz', unit: 'rad', digits: 4, lecture: false, theme: 'system' };
 
 /** The scene's defaults as a plain object (readState's state has no prototype). */
 const DEFAULTS = { t: 0.3, steps: 10, axis: [1, 0, 0], start: [0, 0, 1, 0.5], camera: null, mode: 'slerp', play: true, source: 'p q', name: 'z1', ...SETTINGS_DEFAULTS };
@@ -274,9 +274,9 @@ test('versionMessage: no v or v=1 is fine; a newer version and a bad one each ha
 });
 
 test('writeState writes v first, then the scene’s parameters in their order, then the settings; null is left out', () => {
-  assert.equal(writeState(SCENE, defaultState(SCENE)), 'v=1&t=0.3&steps=10&axis=1,0,0&start=0,0,1,0.5&mode=slerp&play=1&source=p%20q&name=z1&order=wxyz&unit=rad&digits=4&lecture=0');
+  assert.equal(writeState(SCENE, defaultState(SCENE)), 'v=1&t=0.3&steps=10&axis=1,0,0&start=0,0,1,0.5&mode=slerp&play=1&source=p%20q&name=z1&order=wxyz&unit=rad&digits=4&lecture=0&theme=system');
   const withCamera = { ...DEFAULTS, camera: [0.5, -0.25], play: false, lecture: true };
-  assert.equal(writeState(SCENE, withCamera), 'v=1&t=0.3&steps=10&axis=1,0,0&start=0,0,1,0.5&camera=0.5,-0.25&mode=slerp&play=0&source=p%20q&name=z1&order=wxyz&unit=rad&digits=4&lecture=1');
+  assert.equal(writeState(SCENE, withCamera), 'v=1&t=0.3&steps=10&axis=1,0,0&start=0,0,1,0.5&camera=0.5,-0.25&mode=slerp&play=0&source=p%20q&name=z1&order=wxyz&unit=rad&digits=4&lecture=1&theme=system');
   const { t, ...withoutT } = DEFAULTS;
   assert.ok(t === 0.3 && !/(^|&)t=/.test(writeState(SCENE, withoutT)), 'a missing value is left out');
 });
@@ -334,6 +334,6 @@ test('sameState compares parameter by parameter, treating a missing value like n
 });
 
 test('settingsOf and settingsState translate between link names (unit) and settings.js names (angleUnit)', () => {
-  assert.deepEqual(settingsOf({ ...DEFAULTS, unit: 'deg', digits: 2 }), { order: 'wxyz', angleUnit: 'deg', digits: 2, lecture: false });
-  assert.deepEqual(settingsState({ order: 'xyzw', angleUnit: 'deg', digits: 0, lecture: true }), { order: 'xyzw', unit: 'deg', digits: 0, lecture: true });
+  assert.deepEqual(settingsOf({ ...DEFAULTS, unit: 'deg', digits: 2 }), { order: 'wxyz', angleUnit: 'deg', digits: 2, lecture: false, theme: 'system' });
+  assert.deepEqual(settingsState({ order: 'xyzw', angleUnit: 'deg', digits: 0, lecture: true, theme: 'dark' }), { order: 'xyzw', unit: 'deg', digits: 0, lecture: true, theme: 'dark' });
 });

@@ -163,9 +163,10 @@ export function attachScene(ui, SceneClass, settings) {
   const scene = new SceneClass(ui.ctx, 1, 1, 1);
   const fit = fitCanvas(ui.canvasBox, ui.canvas, (w, h, dpr) => {
     scene.resize(w, h, dpr);
+    scene.setEmphasis(emphasis(settings.get(), w));
     scene.draw();
   });
   scene.resize(fit.size.width, fit.size.height, fit.size.pixelRatio);
-  scene.setEmphasis(emphasis(settings.get()));
+  scene.setEmphasis(emphasis(settings.get(), fit.size.width));
   return { scene, fit };
 }

@@ -21,7 +21,7 @@ import * as core from '../pkg/quaternion_playground.js';
 import { el, errorText, setText, isFocused } from './dom.js';
 import { numberField, slider, button } from './fields.js';
 import { attachScene, animationLoop, onDrag, prefersReducedMotion } from './canvas.js';
-import { sceneLayout, readoutRow } from './layout.js';
+import { sceneLayout, readoutRow, fitFormulas as fitBoxes } from './layout.js';
 import { createFormat } from './format.js';
 import { renderFormula } from './formula.js';
 import { emphasis } from './settings.js';
@@ -31,6 +31,8 @@ import { number, numbers, choice, flag, text } from './state.js';
 export const ORBIT_PER_PIXEL = 0.01;
 /** How often the readouts follow a playing animation, ms. */
 export const READOUT_INTERVAL = 250;
+/** The playback speeds of the speed control (and the + and − keys), times real time. */
+export const SPEEDS = [0.25, 0.5, 1, 2, 4];
 const KEYS = { ArrowLeft: [-10, 0], ArrowRight: [10, 0], ArrowUp: [0, -10], ArrowDown: [0, 10] };
 
 /**
@@ -155,6 +157,7 @@ function mountScene(spec, root, settings) {
   // Optional `playLabels: [play, pause]` (the gimbal scene: "Play interpolation").
   const [playText, pauseText] = spec.playLabels ?? ['Play', 'Pause'];
   const cleanups = [];
+  let isPlaying = false;
 
   /** Applies `patch` in the core; returns the refusals (`{ name, message }`). */
   const apply = (patch) => Array.from(scene.setState(patch));
@@ -169,18 +172,39 @@ function mountScene(spec, root, settings) {
 
   const kit = { scene, settings, f, ui, change, apply, showMessage, refresh: () => refresh(), get loop() { return loop; } };
   // `before: true` puts a control above Play and Reset (a custom control may say so itself).
-  const controls = (spec.controls ?? []).map((c) => ({ before: c.before, ...buildControl(c, kit) }));
+  const controls = (spec.controls ?? []).map((c) => ({ before: c.before, main: c.main, ...buildControl(c, kit) }));
   const extra = spec.setup?.(kit) ?? {};
 
   const play = hasPlay ? button(pauseText, () => loop.toggle(), { class: 'primary', 'aria-pressed': 'false', 'data-action': 'play' }) : null;
-  const reset = button('Reset', () => {
+  const resetScene = () => {
     loop.pause();
     apply(SceneClass.defaults());
     if (hasPlay) apply({ play: false });
     showMessage('');
     refresh();
-  }, { 'data-action': 'reset' });
-  ui.controls.append(...controls.filter((c) => c.before).map((c) => c.element), el('div', { class: 'buttons' }, play, reset), ...controls.filter((c) => !c.before).map((c) => c.element));
+  };
+  const reset = button('Reset', resetScene, { 'data-action': 'reset' });
+  // The speed of Play (a property of the playback, not of the scene's state): 1 = real time.
+  let speed = 1;
+  const speedId = `kit-speed-${++nextId}`;
+  const speedSelect = hasPlay
+    ? el(
+        'select',
+        { id: speedId, dataset: { field: 'speed' }, onchange: () => setSpeed(Number(speedSelect.value)) },
+        SPEEDS.map((v) => el('option', { value: String(v) }, `${v}×`)),
+      )
+    : null;
+  if (speedSelect) speedSelect.value = '1';
+  function setSpeed(value) {
+    speed = SPEEDS.includes(value) ? value : 1;
+    if (speedSelect) speedSelect.value = String(speed);
+  }
+  // On the picture (the slide): Play/Pause, the speed and the main control (`main: true`).
+  const mainControls = controls.filter((c) => c.main);
+  if (play) ui.stageBar.append(play, el('label', { class: 'speed', for: speedId }, 'Speed ', speedSelect));
+  ui.stageBar.append(...mainControls.map((c) => c.element));
+  const rest = controls.filter((c) => !c.main);
+  ui.controls.append(...rest.filter((c) => c.before).map((c) => c.element), el('div', { class: 'buttons' }, reset), ...rest.filter((c) => !c.before).map((c) => c.element));
   // A preset is [label, patch (or kit => patch)], optionally with its button's data-preset
   // name or attributes as a third element (by default data-preset is the label).
   for (const [label, patch, third] of spec.presets ?? []) {
@@ -216,11 +240,22 @@ function mountScene(spec, root, settings) {
       formulaLines.push(line);
     }
     lines.forEach((tex, i) => renderFormula(formulaLines[i], tex));
+    // While playing the numbers change 4 times a second: the fit follows when it stops.
+    if (!isPlaying) fitFormulas();
   }
+  /** Every formula box of the scene fits its width (layout.js). */
+  const fitFormulas = () => {
+    const body = ui.stage.closest('.scene-body');
+    if (!body) return;
+    // The slide layout (style.css) lends the stage's and the panel's parts to one grid.
+    fitBoxes(Array.from(body.querySelectorAll('.formula')), { slide: getComputedStyle(ui.stage).display === 'contents' });
+  };
+  const formulaObserver = new ResizeObserver(() => fitFormulas());
+  cleanups.push(() => formulaObserver.disconnect());
 
   const loop = animationLoop(
     (dt) => {
-      scene.frame(dt);
+      scene.frame(dt * speed);
       const now = performance.now();
       if (now - lastReadout > READOUT_INTERVAL) {
         lastReadout = now;
@@ -231,6 +266,7 @@ function mountScene(spec, root, settings) {
       autoplay: false,
       onError: showMessage,
       onChange: (playing) => {
+        isPlaying = playing;
         if (hasPlay) {
           apply({ play: playing });
           play.textContent = playing ? pauseText : playText;
@@ -265,6 +301,8 @@ function mountScene(spec, root, settings) {
       showMessage(errorText(err));
     }
   };
+  // A picture that cannot be dragged lets a swipe scroll the page (a phone).
+  ui.canvas.classList.toggle('no-drag', spec.drag === false && !spec.touch);
   if (spec.drag !== false) {
     const pressed = (e) => {
       try {
@@ -285,17 +323,31 @@ function mountScene(spec, root, settings) {
   }
   cleanups.push(
     settings.subscribe(() => {
-      scene.setEmphasis(emphasis(settings.get()));
+      scene.setEmphasis(emphasis(settings.get(), fit.size.width));
       followSettings();
       refresh();
     }),
   );
   refresh();
   follow();
+  for (const box of root.querySelectorAll('.formula')) formulaObserver.observe(box);
 
   const instance = {
     /** One update and draw, for measuring the frame time. */
     frame: () => scene.frame(1 / 60),
+    /** Whether the scene has Play; `togglePlay()` plays or pauses it (the Space key). */
+    hasPlay,
+    togglePlay: () => hasPlay && loop.toggle(),
+    /** Reset: the core's defaults (the R key). */
+    reset: resetScene,
+    /** The playback speed, one of SPEEDS; `faster(±1)` steps through them (the + and − keys). */
+    get speed() {
+      return speed;
+    },
+    faster(steps) {
+      setSpeed(SPEEDS[Math.min(SPEEDS.length - 1, Math.max(0, SPEEDS.indexOf(speed) + steps))]);
+      return speed;
+    },
     /** The state for a link: the core's, as given. */
     getState: () => scene.state(),
     /**

@@ -7,6 +7,7 @@ const DEFAULTS = Object.freeze({
   angleUnit: 'rad', // or 'deg': how angles are shown and typed
   digits: 4, // decimals in readouts
   lecture: false, // lecture-hall mode: large text and thick lines
+  theme: 'system', // or 'light', 'dark': the page's colours ('system' follows the OS)
 });
 
 const VALID = {
@@ -14,6 +15,7 @@ const VALID = {
   angleUnit: (v) => v === 'rad' || v === 'deg',
   digits: (v) => Number.isInteger(v) && v >= 0 && v <= 10,
   lecture: (v) => typeof v === 'boolean',
+  theme: (v) => v === 'system' || v === 'light' || v === 'dark',
 };
 
 const KEY = 'quaternion-playground.settings.v1';
@@ -80,5 +82,18 @@ export function createSettings({ persist = false, initial = {} } = {}) {
 export const SETTINGS_DEFAULTS = DEFAULTS;
 export const SETTINGS_VALID = VALID;
 
-/** The line and text scale of the canvas renderers for the current mode. */
-export const emphasis = (s) => (s.lecture ? 1.7 : 1);
+/**
+ * The line and text scale of the canvas renderers for the current mode: in lecture-hall mode
+ * the canvas labels and lines grow with the text around them, as far as the canvas is wide
+ * enough (1.4 times on a 670 px canvas, 2.1 from 1,000 px: a 1280 and a 1920 px slide).
+ */
+export const emphasis = (s, canvasWidth = 1000) => (s.lecture ? Math.min(2.1, Math.max(1.4, canvasWidth / 480)) : 1);
+
+/** The settings that differ from the lecture's defaults, as `[name, text]` (the header says so). */
+export function changedSettings(s) {
+  const changed = [];
+  if (s.order !== DEFAULTS.order) changed.push(['order', 'order x, y, z, w']);
+  if (s.angleUnit !== DEFAULTS.angleUnit) changed.push(['angleUnit', 'angles in degrees']);
+  if (s.digits !== DEFAULTS.digits) changed.push(['digits', `${s.digits} decimals`]);
+  return changed;
+}

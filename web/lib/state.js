@@ -198,10 +198,11 @@ export const SETTING_PARAMS = Object.freeze({
   unit: choice(['rad', 'deg'], 'rad', { label: 'angle unit' }),
   digits: number(4, { min: 0, max: 10, integer: true, label: 'decimals' }),
   lecture: flag(false, { label: 'lecture-hall mode' }),
+  theme: choice(['system', 'light', 'dark'], 'system', { label: 'colour theme' }),
 });
 
 /** Link names of the settings and the names in settings.js. */
-export const SETTING_NAMES = Object.freeze({ order: 'order', unit: 'angleUnit', digits: 'digits', lecture: 'lecture' });
+export const SETTING_NAMES = Object.freeze({ order: 'order', unit: 'angleUnit', digits: 'digits', lecture: 'lecture', theme: 'theme' });
 
 /** Parameters that say where a state goes rather than what it is. */
 const ROUTING = new Set(['v', 'scene', 'origins']);
@@ -296,12 +297,12 @@ export function sameState(scene, a, b) {
 
 /** The settings part of a state, as settings.js names them. */
 export function settingsOf(state) {
-  return { order: state.order, angleUnit: state.unit, digits: state.digits, lecture: state.lecture };
+  return { order: state.order, angleUnit: state.unit, digits: state.digits, lecture: state.lecture, theme: state.theme };
 }
 
 /** The settings in a state's link names. */
 export function settingsState(s) {
-  return { order: s.order, unit: s.angleUnit, digits: s.digits, lecture: s.lecture };
+  return { order: s.order, unit: s.angleUnit, digits: s.digits, lecture: s.lecture, theme: s.theme };
 }
 
 /** A scene's parameters as plain data (for the README's table and the tests). */

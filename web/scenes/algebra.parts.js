@@ -94,7 +94,7 @@ export function panels(kit) {
   const realFormula = el('div', { class: 'alg-formula', role: 'group', 'aria-label': 'Real numbers and vectors as quaternions with the current numbers' });
   const realRule = 's = (s, 0, 0, 0) and u = (0, x, y, z): here s is the real part of p, u and u′ are the vector parts of p and q.';
   const realPanel = el('section', { class: 'alg-panel alg-wide', 'aria-label': 'Real numbers and vectors as quaternions' }, el('h3', {}, 'Real numbers and vectors as quaternions'), el('p', { class: 'alg-rule' }, realRule), realFormula);
-  kit.ui.canvasBox.parentElement.append(el('div', { class: 'alg-panels' }, comparePanel, basisPanel, inversePanel, realPanel));
+  kit.ui.stage.append(el('div', { class: 'alg-panels' }, comparePanel, basisPanel, inversePanel, realPanel));
 
   function guarded(fn) {
     try {

@@ -63,7 +63,7 @@ function setup(kit) {
   const matrixR = el('div', { class: 'aa-matrix', role: 'group', 'aria-label': 'The quaternion rotation matrix R_q' });
   const matrixDiff = el('div', { class: 'aa-matrix-diff', role: 'group', 'aria-label': 'The largest difference between them' });
   const matrices = el('div', { class: 'formula aa-matrices', role: 'group', 'aria-label': 'The axis-angle matrix and R_q side by side' }, matrixM, matrixR, matrixDiff);
-  ui.canvasBox.after(matrices);
+  ui.stage.append(matrices);
   const hover = (e) => {
     const [x, y] = local(kit, e);
     ui.canvas.classList.toggle('aa-on-gizmo', scene.gizmoContains(x, y));
@@ -111,7 +111,7 @@ export default defineScene({
   },
   controls: [
     { ...control.numbers('axis', { legend: 'Rotation axis v (any length, normalized)', parts: XYZ('axis'), class: 'aa-group', digits: 4 }), before: true },
-    { ...control.custom(angleSlider), before: true },
+    { ...control.custom(angleSlider), main: true },
     { ...control.number('angle', { label: 'angle θ typed', angle: true, pause: true }), before: true },
     { ...control.numbers('point', { legend: 'Point p (rotated to q p q⁻¹)', parts: XYZ('point'), class: 'aa-group', digits: 4 }), before: true },
   ],

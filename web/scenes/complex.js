@@ -81,7 +81,7 @@ const timesI = control.custom((kit) => ({
 function setup(kit) {
   const { scene, ui, apply } = kit;
   ui.canvas.classList.add('complex-canvas');
-  ui.canvasBox.after(ui.readout.closest('.readout-box'));
+  ui.stage.append(ui.readout.closest('.readout-box'));
   // Focusable: a formula wider than the panel scrolls, and the keyboard must reach it.
   const formulas = [operationsTex, polarTex].map((tex, i) => ({ tex, element: el('div', { class: 'complex-formula', tabindex: '0', role: 'group', 'aria-label': i ? 'The product in polar form' : 'The four operations' }) }));
   ui.formula.append(...formulas.map((x) => x.element));

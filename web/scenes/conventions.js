@@ -31,7 +31,7 @@ function setup({ ui, settings, f }) {
     el('strong', {}, 'Right-handed: x × y = z. '),
     'A positive angle turns counter-clockwise seen from the tip of the axis: point your right thumb along the axis a, and your fingers curl the positive way (the curled arrow +θ). At the starting camera x points right, y up and z towards you.',
   );
-  ui.canvasBox.parentElement.append(handedness, ui.formula);
+  ui.stage.append(handedness, ui.formula);
   return {
     show(state, r) {
       const d = Math.min(3, settings.get().digits);

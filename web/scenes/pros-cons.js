@@ -41,10 +41,10 @@ function randomButton({ scene, change, showMessage }) {
   return { element: el('div', { class: 'buttons' }, random), show() {} };
 }
 
-/** The lecture's verdict above the picture, and the memory table below the readouts. */
+/** The lecture's verdict above the picture (beside it on a slide), and the memory table below the readouts. */
 function setup({ ui, scene, f }) {
   const li = (text) => el('li', {}, text);
-  ui.canvas.closest('.scene-body').previousElementSibling.append(
+  ui.stage.prepend(
     el(
       'div',
       { class: 'pc-verdict' },

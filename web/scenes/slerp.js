@@ -55,7 +55,7 @@ export default defineScene({
   controls: [
     { ...control.numbers('start', { legend: 'Start q0 (axis, angle)', parts: AXIS_ANGLE, angles: [3], class: 'slerp-orientation', pause: true }), before: true },
     { ...control.numbers('end', { legend: 'End q1 (axis, angle)', parts: AXIS_ANGLE, angles: [3], class: 'slerp-orientation', pause: true }), before: true },
-    { ...control.slider('t', { label: 'Interpolation parameter t', min: 0, max: 1, step: 0.01 }), before: true },
+    { ...control.slider('t', { label: 'Interpolation parameter t', min: 0, max: 1, step: 0.01 }), main: true },
     control.checkbox('shortest', { label: 'Shortest path (unchecked: the long way round)', class: 'slerp-check' }),
     control.select('follow', { label: 'The cube follows', options: METHODS }),
     control.select('traced', {
