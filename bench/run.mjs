@@ -4,7 +4,8 @@
 //
 // Steps: production builds of the page, alone and with the benchmark page (vite build to
 // temporary folders, served by vite preview); bench.html, which loads one WASM module and runs each
-// workload of web/lib/bench-suite.js on request; each scene of index.html for its frame times;
+// workload of web/lib/bench-suite.js on request; each scene of index.html for its shown frames
+// (bench/frames.mjs: driven by requestAnimationFrame, each frame timed to the end of its drawing);
 // cold loads of the built page as a visitor meets them (bench/load.mjs: every scene as
 // index.html and as embed.html, served with gzip, unthrottled and with Lighthouse's mobile
 // throttling; first frame, bytes before it, the request waterfall); the sizes of the .wasm and
@@ -19,6 +20,7 @@ import { execSync } from 'node:child_process';
 
 import { buildDist, launchBrowser, repoDir, startPreview, webDir, checkPackage } from '../tests/e2e/server.mjs';
 import { PAGES, SLOW4G, loadTable, measureBuilds, waterfallTable } from './load.mjs';
+import { MOVING, measureFrames } from './frames.mjs';
 
 const quick = process.argv.includes('--quick');
 const benchDir = path.join(repoDir, 'bench');
@@ -34,6 +36,9 @@ const BUDGET = { speedup: 5, overNative: 2, wasmGzip: 64_000, firstFrameMs: 200,
 const LOAD_REPS = quick ? { unthrottled: 1, slow4g: 1 } : { unthrottled: 3, slow4g: 1 };
 // What the loads were before issue 12 (the same bench/load.mjs on the build before it): the
 // bytes before the first frame must go down for every scene.
+// Frame p95 of each scene before issue 12 (ms; `frame()` called 50 times back to back per
+// sample, as the benchmark measured then: bench/results.json of 2026-12-18T14:12).
+const FRAMES_BEFORE = { complex: 2.93, algebra: 2.88, 'axis-angle': 3.04, conventions: 2.58, slerp: 5.32, gimbal: 4.15, 'pros-cons': 2.22, calculator: 2.88, benchmark: 1.3 };
 const LOAD_BASELINE = JSON.parse(fs.readFileSync(path.join(repoDir, 'bench', 'load-baseline.json'), 'utf8'));
 
 const gzip = (buf) => zlib.gzipSync(buf, { level: 9 }).length;
@@ -96,34 +101,12 @@ async function openReady(browser, url, initScript) {
   return { context, page, problems };
 }
 
-/** Each scene's frame time (update + draw), from one load of index.html#<scene>. */
+/** Each scene's shown frames (bench/frames.mjs), from loads of index.html#<scene>. */
 async function sceneMeasurements(browser, url) {
   const { context, page } = await openReady(browser, url);
   const ids = await page.evaluate(() => window.__qp.scenes);
   await context.close();
-  const scenes = {};
-  for (const id of ids) {
-    const { context: c, page: p, problems } = await openReady(browser, `${url}#${id}`);
-    // One frame (update + draw) of the scene: warm up, then 60 batches of 50 frames.
-    const times = await p.evaluate(
-      ({ batches, perBatch }) => {
-        const instance = window.__qp.instance;
-        const out = [];
-        for (let b = 0; b < batches; b++) {
-          const t0 = performance.now();
-          for (let i = 0; i < perBatch; i++) instance.frame();
-          out.push((performance.now() - t0) / perBatch);
-        }
-        return out.slice(6);
-      },
-      { batches: quick ? 16 : 66, perBatch: 50 },
-    );
-    if (problems.length) throw new Error(`#${id}: ${problems.join('; ')}`);
-    await c.close();
-    scenes[id] = { frame_median_ms: median(times), frame_p95_ms: percentile(times, 0.95), frame_batches: times.length };
-    say(`scene ${id}: frame median ${scenes[id].frame_median_ms.toFixed(3)} ms, p95 ${scenes[id].frame_p95_ms.toFixed(3)} ms`);
-  }
-  return scenes;
+  return measureFrames(browser, url, { scenes: ids, frames: quick ? 120 : 600, warm: quick ? 20 : 60, say });
 }
 
 function nativeResults() {
@@ -195,9 +178,13 @@ function markdown(results) {
   lines.push('', '## Native (Rust, glam on SSE2)', '');
   lines.push('| workload | N | variant | ns per item |', '|---|---|---|---|');
   for (const r of results.native.results) lines.push(`| ${r.kind} | ${r.n.toLocaleString('en')} | ${r.id} | ${fmt(r.ns_per_item.median, 3)} |`);
-  lines.push('', '## Scenes (one frame = update + draw) and start-up', '');
-  lines.push('| scene | frame median ms | frame p95 ms | first frame ms after navigation (index.html, cold, unthrottled) |', '|---|---|---|---|');
-  for (const [id, s] of Object.entries(results.scenes)) lines.push(`| ${id} | ${fmt(s.frame_median_ms, 3)} | ${fmt(s.frame_p95_ms, 3)} | ${fmt(results.loading.loads.unthrottled.index[id]?.first_frame_ms, 1)} |`);
+  lines.push('', '## Frames: shown frames of each scene', '');
+  lines.push(results.frames_method, '');
+  lines.push('| scene | frame median ms | frame p95 ms | main thread median ms | main thread p95 ms | drawing calls p95 ms | interval median ms | interval p95 ms | late frames | frame p95 before (back-to-back `frame()`) ms |', '|---|---|---|---|---|---|---|---|---|---|');
+  for (const [id, s] of Object.entries(results.scenes)) lines.push(`| ${id}${MOVING[id] ? ' (moving)' : ''} | ${fmt(s.frame_median_ms)} | ${fmt(s.frame_p95_ms)} | ${fmt(s.cpu_median_ms)} | ${fmt(s.cpu_p95_ms)} | ${fmt(s.script_p95_ms)} | ${fmt(s.interval_median_ms, 1)} | ${fmt(s.interval_p95_ms, 1)} | ${s.late_frames} of ${s.frames} | ${fmt(FRAMES_BEFORE[id])} |`);
+  lines.push('', '## Start-up', '');
+  lines.push('| scene | first frame ms after navigation (index.html, cold, unthrottled) |', '|---|---|');
+  for (const id of Object.keys(results.scenes)) lines.push(`| ${id} | ${fmt(results.loading.loads.unthrottled.index[id]?.first_frame_ms, 1)} |`);
   const st = results.startup;
   lines.push('', `- .wasm: ${st.wasm.bytes} bytes, ${st.wasm.gzip_bytes} gzipped; wasm-bindgen JS glue ${st.glue.bytes} bytes, ${st.glue.gzip_bytes} gzipped.`);
   lines.push(`- JS loaded before the first frame (built page): ${st.page_js.bytes} bytes, ${st.page_js.gzip_bytes} gzipped; the benchmark's peer libraries are lazy chunks (${st.page_js.lazy_chunks.length}), loaded only by the Benchmark scene.`);
@@ -258,6 +245,8 @@ function updateReadme(results) {
     ...section('### rotate, N = 4,096'),
     '#### One product per call, and where batching wins',
     ...section('## One product per call, and where batching wins'),
+    '#### Frames: shown frames of each scene',
+    ...section('## Frames: shown frames of each scene'),
     '#### Loading: cold loads of dist/ served with gzip',
     ...section('## Loading: cold loads of dist/ served with gzip'),
   ].join('\n');
@@ -356,6 +345,9 @@ async function main() {
       bytes_before_first_frame_gz: L.bytes_before_first_frame_gz.value,
       wasm_first_gzip_bytes: L.wasm_first_gzip_bytes.value,
       frame_p95_ms_worst_scene: worstFrame[1].frame_p95_ms,
+      frame_p95_worst_scene: worstFrame[0],
+      ...Object.fromEntries(Object.entries(scenes).map(([id, s]) => [`frame_p95_ms_${id.replaceAll('-', '_')}`, s.frame_p95_ms])),
+      frame_main_thread_p95_ms_worst_scene: Math.max(...Object.values(scenes).map((s) => s.cpu_p95_ms ?? 0)),
       fastest_js_peer: p4096.fastest_js.id,
     };
     const ghz = (m.mhz ?? 2600) / 1000;
@@ -393,6 +385,7 @@ async function main() {
       workloads,
       crossover: { peers: CROSSOVER_PEERS, points, batching_wins_from_n: wins?.n ?? null },
       native,
+      frames_method: `Each scene loaded as index.html#<scene> (reduced motion emulated, so the scene kit's own loop stays paused), in its defaults or, marked "moving", in the state it shows while it plays (${Object.entries(MOVING).map(([id, p]) => `${id}: ${JSON.stringify(p)}`).join('; ')}); then driven by requestAnimationFrame: in each frame the scene's frame() (the update by 1/60 s and the draw) and a read of one canvas pixel, which makes the browser rasterize the queued drawing there and then. Frame: from the start of the frame's callback to the end of its drawing, rasterization included (wall time, performance.now at 0.1 ms); main thread: the same frame's thread time from a DevTools trace (FireAnimationFrame tdur), which the other work on a shared machine does not lengthen; drawing calls: the frame() call alone, before rasterization; interval: from one frame's start to the next (requestAnimationFrame timestamps; 16.7 ms at 60 Hz; late: over 1.5 times the median). ${quick ? 120 : 600} frames after ${quick ? 20 : 60} unmeasured ones per scene.`,
       scenes,
       startup: start,
       loading,

@@ -212,3 +212,65 @@ pub struct Viewport {
     /// Multiplies every line width and text size.
     pub emphasis: f64,
 }
+
+/// A key that sums up the inputs a [`Layer`] is drawn from: equal keys, equal shapes. Feed it
+/// every number and choice the layer's shapes depend on ([`LayerKey::add`]); it is FNV-1a over
+/// their bits, so `0.0` and `-0.0` differ and NaN equals itself.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct LayerKey(pub u64);
+
+impl Default for LayerKey {
+    fn default() -> LayerKey {
+        LayerKey(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl LayerKey {
+    /// The key with the bits of `value` added.
+    pub fn add(self, value: f64) -> LayerKey {
+        let mut h = self.0;
+        for byte in value.to_bits().to_le_bytes() {
+            h ^= u64::from(byte);
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+        LayerKey(h)
+    }
+
+    /// The key with every value of `values` added, in order.
+    pub fn add_all(self, values: &[f64]) -> LayerKey {
+        values.iter().fold(self, |k, v| k.add(*v))
+    }
+}
+
+/// One layer of a picture: shapes drawn in order over the layers before it.
+///
+/// A kept layer (`key: Some(k)`) holds what does not change from frame to frame: the renderer
+/// keeps its pixels and draws its shapes again only when `k` or the viewport changes, so a
+/// scene may leave `drawn` empty when the renderer says it still has the layer (see
+/// [`Scene::layers`](crate::scenes::Scene::layers)). A live layer (`key: None`) is drawn every
+/// frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layer {
+    pub key: Option<LayerKey>,
+    pub drawn: Vec<Drawn>,
+}
+
+impl Layer {
+    /// A layer drawn every frame.
+    pub fn live(drawn: Vec<Drawn>) -> Layer {
+        Layer { key: None, drawn }
+    }
+
+    /// A layer kept between frames while `key` stays the same.
+    pub fn kept(key: LayerKey, drawn: Vec<Drawn>) -> Layer {
+        Layer {
+            key: Some(key),
+            drawn,
+        }
+    }
+}
+
+/// All the shapes of `layers`, in drawing order (what the picture shows, as one list).
+pub fn flatten(layers: Vec<Layer>) -> Vec<Drawn> {
+    layers.into_iter().flat_map(|l| l.drawn).collect()
+}

@@ -1,11 +1,24 @@
 //! The only module that draws: it paints [`crate::picture`] shapes on a 2D canvas context that
 //! the page passes in (so several canvases can live on one page).
+//!
+//! [`draw`] paints one list of shapes. A [`Painter`] paints a scene's [`Layer`]s: it keeps the
+//! pixels of each kept layer in an offscreen canvas of its own (redrawn only when the layer's
+//! key or the viewport changes) and copies them in, so what is still from frame to frame is
+//! rasterized once; and it leaves the canvas alone when asked to draw the very picture it drew
+//! last.
+//!
+//! Line ends are square and joins mitred (bevelled past a miter length of 2): on this many
+//! short segments they rasterize about twice as fast as round ones, and at these widths (1 to
+//! 7 px, pieces that meet end to end) they look the same.
 
-use wasm_bindgen::JsValue;
+use std::cell::RefCell;
+
+use js_sys::{Function, Reflect};
+use wasm_bindgen::{JsCast, JsValue};
 use web_sys::CanvasRenderingContext2d;
 
 pub use crate::picture::BACKGROUND;
-use crate::picture::{Align, Drawn, Paint, Rgb, Shape};
+use crate::picture::{Align, Drawn, Layer, LayerKey, Paint, Rgb, Shape};
 
 fn css(color: Rgb) -> String {
     format!("rgb({}, {}, {})", color[0], color[1], color[2])
@@ -160,8 +173,16 @@ pub fn draw(
     ctx.set_global_alpha(1.0);
     ctx.set_fill_style_str(&css(BACKGROUND));
     ctx.fill_rect(0.0, 0.0, view.width, view.height);
-    ctx.set_line_cap("round");
-    ctx.set_line_join("round");
+    shapes(ctx, drawn, view)
+}
+
+/// Draws `drawn` in order over what the canvas holds, scaled by the pixel ratio.
+fn shapes(ctx: &CanvasRenderingContext2d, drawn: &[Drawn], view: Viewport) -> Result<(), JsValue> {
+    ctx.set_transform(view.pixel_ratio, 0.0, 0.0, view.pixel_ratio, 0.0, 0.0)?;
+    ctx.set_global_alpha(1.0);
+    ctx.set_line_cap("square");
+    ctx.set_line_join("miter");
+    ctx.set_miter_limit(2.0);
     ctx.set_text_baseline("middle");
     let dash = js_sys::Array::of2(
         &JsValue::from_f64(6.0 * view.emphasis),
@@ -199,4 +220,144 @@ pub fn draw(
     ctx.set_line_dash(&solid)?;
     ctx.set_global_alpha(1.0);
     Ok(())
+}
+
+/// The pixels of one kept layer: an offscreen canvas of the viewport's backing store, and the
+/// key and viewport it was last drawn with (`None`: not drawn yet).
+struct KeptLayer {
+    drawn: Option<(LayerKey, Viewport)>,
+    size: (u32, u32),
+    canvas: JsValue,
+    ctx: CanvasRenderingContext2d,
+}
+
+/// Whether two pictures show the same: kept layers by key, live layers shape by shape.
+fn same(a: &[Layer], b: &[Layer]) -> bool {
+    a.len() == b.len()
+        && a.iter().zip(b).all(|(x, y)| match (x.key, y.key) {
+            (Some(k), Some(l)) => k == l,
+            (None, None) => x.drawn == y.drawn,
+            _ => false,
+        })
+}
+
+/// Paints a scene's layers on the 2D context `ctx`, keeping the pixels of its kept layers.
+pub struct Painter {
+    ctx: CanvasRenderingContext2d,
+    kept: RefCell<Vec<Option<KeptLayer>>>,
+    last: RefCell<Option<(Viewport, Vec<Layer>)>>,
+    /// `OffscreenCanvas` and the context's `drawImage`, where the browser has them; without
+    /// them every layer is drawn every frame.
+    offscreen: Option<(Function, Function)>,
+}
+
+/// The device pixels of `view`'s backing store, as the page sizes the canvas.
+fn backing(view: Viewport) -> (u32, u32) {
+    let px = |css: f64| (css * view.pixel_ratio).round().max(1.0) as u32;
+    (px(view.width), px(view.height))
+}
+
+impl Painter {
+    /// A painter for `ctx` (the scene's canvas).
+    pub fn new(ctx: CanvasRenderingContext2d) -> Painter {
+        let offscreen = (|| {
+            let class = Reflect::get(&js_sys::global(), &"OffscreenCanvas".into()).ok()?;
+            let draw_image = Reflect::get(&ctx, &"drawImage".into()).ok()?;
+            Some((class.dyn_into().ok()?, draw_image.dyn_into().ok()?))
+        })();
+        Painter {
+            ctx,
+            kept: RefCell::new(Vec::new()),
+            last: RefCell::new(None),
+            offscreen,
+        }
+    }
+
+    /// The context it paints on.
+    pub fn ctx(&self) -> &CanvasRenderingContext2d {
+        &self.ctx
+    }
+
+    /// Whether the painter still has layer `index` drawn with `key` on `view`: then a scene may
+    /// leave that layer's shapes out.
+    pub fn has(&self, index: usize, key: LayerKey, view: Viewport) -> bool {
+        self.offscreen.is_some()
+            && self
+                .kept
+                .borrow()
+                .get(index)
+                .and_then(|k| k.as_ref())
+                .is_some_and(|k| k.drawn == Some((key, view)))
+    }
+
+    /// An offscreen canvas of `size` device pixels with its 2D context.
+    fn offscreen_canvas(&self, size: (u32, u32)) -> Result<KeptLayer, JsValue> {
+        let Some((class, _)) = self.offscreen.as_ref() else {
+            return Err(JsValue::from_str("no OffscreenCanvas"));
+        };
+        let canvas =
+            Reflect::construct(class, &js_sys::Array::of2(&size.0.into(), &size.1.into()))?;
+        let get_context: Function = Reflect::get(&canvas, &"getContext".into())?.dyn_into()?;
+        let ctx = get_context.call1(&canvas, &"2d".into())?;
+        if ctx.is_null() {
+            return Err(JsValue::from_str("an OffscreenCanvas gave no 2D context"));
+        }
+        Ok(KeptLayer {
+            drawn: None,
+            size,
+            canvas,
+            // Its methods are those of the page's 2D context, called by name.
+            ctx: ctx.unchecked_into(),
+        })
+    }
+
+    /// Clears the canvas to [`BACKGROUND`] and paints `layers` in order: a kept layer from its
+    /// pixels (drawn first if its key or the viewport changed), a live layer shape by shape.
+    /// Unless `always`, a picture equal to the last one painted (same viewport, same layers) is
+    /// not painted again.
+    pub fn paint(&self, layers: Vec<Layer>, view: Viewport, always: bool) -> Result<(), JsValue> {
+        if !always {
+            if let Some((last_view, last)) = self.last.borrow().as_ref() {
+                if *last_view == view && same(last, &layers) {
+                    return Ok(());
+                }
+            }
+        }
+        let ctx = &self.ctx;
+        ctx.set_transform(view.pixel_ratio, 0.0, 0.0, view.pixel_ratio, 0.0, 0.0)?;
+        ctx.set_global_alpha(1.0);
+        ctx.set_fill_style_str(&css(BACKGROUND));
+        ctx.fill_rect(0.0, 0.0, view.width, view.height);
+        let mut kept = self.kept.borrow_mut();
+        if kept.len() < layers.len() {
+            kept.resize_with(layers.len(), || None);
+        }
+        for (index, layer) in layers.iter().enumerate() {
+            let (Some(key), Some((_, draw_image))) = (layer.key, self.offscreen.as_ref()) else {
+                shapes(ctx, &layer.drawn, view)?;
+                continue;
+            };
+            let size = backing(view);
+            if kept[index].as_ref().is_none_or(|k| k.size != size) {
+                kept[index] = Some(self.offscreen_canvas(size)?);
+            }
+            let Some(k) = kept[index].as_mut() else {
+                continue;
+            };
+            if k.drawn != Some((key, view)) {
+                k.ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0)?;
+                k.ctx
+                    .clear_rect(0.0, 0.0, f64::from(size.0), f64::from(size.1));
+                shapes(&k.ctx, &layer.drawn, view)?;
+                k.drawn = Some((key, view));
+            }
+            ctx.set_transform(1.0, 0.0, 0.0, 1.0, 0.0, 0.0)?;
+            ctx.set_global_alpha(1.0);
+            draw_image.call3(ctx, &k.canvas, &0.into(), &0.into())?;
+        }
+        ctx.set_transform(view.pixel_ratio, 0.0, 0.0, view.pixel_ratio, 0.0, 0.0)?;
+        kept.truncate(layers.len());
+        *self.last.borrow_mut() = Some((view, layers));
+        Ok(())
+    }
 }

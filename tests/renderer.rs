@@ -266,4 +266,170 @@ mod in_the_browser {
             "the whole backing store is painted"
         );
     }
+
+    use quaternion_playground::picture::{Layer, LayerKey, Paint};
+    use quaternion_playground::renderer::Painter;
+
+    const VIEW: Viewport = Viewport {
+        width: W,
+        height: H,
+        pixel_ratio: 1.0,
+        emphasis: 1.0,
+    };
+
+    /// A filled square of `color` with its centre at (x, y), 40 px wide.
+    fn square(x: f64, y: f64, color: [u8; 3]) -> Drawn {
+        Drawn {
+            depth: 0.0,
+            shape: Shape::Polygon {
+                points: vec![
+                    [x - 20.0, y - 20.0],
+                    [x + 20.0, y - 20.0],
+                    [x + 20.0, y + 20.0],
+                    [x - 20.0, y + 20.0],
+                ],
+            },
+            paint: Paint::fill(color, 1.0),
+        }
+    }
+
+    const RED: [u8; 3] = [230, 30, 30];
+    const BLUE: [u8; 3] = [30, 30, 230];
+    const GREEN: [u8; 3] = [30, 200, 30];
+
+    #[wasm_bindgen_test]
+    fn kept_layer_shows_its_pixels_without_its_shapes_and_is_redrawn_when_its_key_changes() {
+        let ctx = canvas(W as u32, H as u32);
+        let painter = Painter::new(ctx.clone());
+        let one = LayerKey::default().add(1.0);
+        let two = LayerKey::default().add(2.0);
+        assert!(
+            !painter.has(0, one, VIEW),
+            "nothing is kept before the first paint"
+        );
+        // Kept: a red square on the left; live: a green square on the right.
+        painter
+            .paint(
+                vec![
+                    Layer::kept(one, vec![square(60.0, 90.0, RED)]),
+                    Layer::live(vec![square(180.0, 90.0, GREEN)]),
+                ],
+                VIEW,
+                true,
+            )
+            .expect("painting works");
+        assert_eq!(pixel(&ctx, 60.0, 90.0), RED, "the kept layer is drawn");
+        assert!(painter.has(0, one, VIEW), "and kept under its key");
+        assert!(!painter.has(0, two, VIEW), "not under another key");
+        let wider = Viewport {
+            width: W + 10.0,
+            ..VIEW
+        };
+        assert!(!painter.has(0, one, wider), "nor for another viewport");
+        // The same key with no shapes: the pixels kept are shown; the live layer moved.
+        painter
+            .paint(
+                vec![
+                    Layer::kept(one, Vec::new()),
+                    Layer::live(vec![square(120.0, 90.0, GREEN)]),
+                ],
+                VIEW,
+                true,
+            )
+            .expect("painting works");
+        assert_eq!(
+            pixel(&ctx, 60.0, 90.0),
+            RED,
+            "kept pixels, without their shapes"
+        );
+        assert_eq!(
+            pixel(&ctx, 120.0, 90.0),
+            GREEN,
+            "the live layer where it is now"
+        );
+        assert_eq!(pixel(&ctx, 180.0, 90.0), BACKGROUND, "and not where it was");
+        // A new key (an input changed): the layer is drawn again from its new shapes.
+        painter
+            .paint(
+                vec![
+                    Layer::kept(two, vec![square(60.0, 90.0, BLUE)]),
+                    Layer::live(Vec::new()),
+                ],
+                VIEW,
+                true,
+            )
+            .expect("painting works");
+        assert_eq!(pixel(&ctx, 60.0, 90.0), BLUE, "redrawn for the new key");
+        assert_eq!(
+            pixel(&ctx, 120.0, 90.0),
+            BACKGROUND,
+            "the live layer is empty now"
+        );
+    }
+
+    #[wasm_bindgen_test]
+    fn kept_layer_lies_between_the_live_layers_around_it() {
+        let ctx = canvas(W as u32, H as u32);
+        let painter = Painter::new(ctx.clone());
+        let key = LayerKey::default();
+        // Live red under a kept blue square half over it, then live green over both.
+        let layers = |kept: Vec<Drawn>| {
+            vec![
+                Layer::live(vec![square(100.0, 90.0, RED)]),
+                Layer::kept(key, kept),
+                Layer::live(vec![square(140.0, 90.0, GREEN)]),
+            ]
+        };
+        for kept in [vec![square(120.0, 90.0, BLUE)], Vec::new()] {
+            painter
+                .paint(layers(kept), VIEW, true)
+                .expect("painting works");
+            assert_eq!(pixel(&ctx, 85.0, 90.0), RED, "the live layer below shows");
+            assert_eq!(pixel(&ctx, 110.0, 90.0), BLUE, "the kept layer covers it");
+            assert_eq!(
+                pixel(&ctx, 130.0, 90.0),
+                GREEN,
+                "the live layer above covers that"
+            );
+        }
+    }
+
+    #[wasm_bindgen_test]
+    fn painter_leaves_an_unchanged_picture_alone_unless_told_to_paint() {
+        let ctx = canvas(W as u32, H as u32);
+        let painter = Painter::new(ctx.clone());
+        let picture = || vec![Layer::live(vec![square(60.0, 90.0, RED)])];
+        painter
+            .paint(picture(), VIEW, false)
+            .expect("painting works");
+        assert_eq!(pixel(&ctx, 60.0, 90.0), RED, "the first paint draws");
+        // Something else marks the canvas, to see whether the next paint draws.
+        ctx.set_fill_style_str("rgb(30, 200, 30)");
+        ctx.fill_rect(50.0, 80.0, 20.0, 20.0);
+        painter
+            .paint(picture(), VIEW, false)
+            .expect("painting works");
+        assert_eq!(
+            pixel(&ctx, 60.0, 90.0),
+            GREEN,
+            "the same picture is not drawn again"
+        );
+        painter
+            .paint(
+                vec![Layer::live(vec![square(61.0, 90.0, RED)])],
+                VIEW,
+                false,
+            )
+            .expect("painting works");
+        assert_eq!(pixel(&ctx, 60.0, 90.0), RED, "a changed picture is drawn");
+        ctx.fill_rect(50.0, 80.0, 20.0, 20.0);
+        painter
+            .paint(vec![Layer::live(vec![square(61.0, 90.0, RED)])], VIEW, true)
+            .expect("painting works");
+        assert_eq!(
+            pixel(&ctx, 60.0, 90.0),
+            RED,
+            "and the same one when told to"
+        );
+    }
 }

@@ -348,7 +348,7 @@ fn start_and_end_are_the_lectures_axis_angle_quaternion() {
 #[wasm_bindgen_test(unsupported = test)]
 fn bad_input_is_refused_with_a_message_and_the_last_good_state_stays() {
     let mut s = SlerpScene::default();
-    let before = s;
+    let before = s.clone();
     assert_eq!(s.set_end(DVec3::ZERO, 1.0), Err(MathError::ZeroAxis));
     assert_eq!(
         s.set_start(DVec3::X, f64::NAN),
@@ -549,6 +549,135 @@ mod in_the_browser {
         assert_eq!(
             [corner[0], corner[1], corner[2]],
             quaternion_playground::picture::BACKGROUND
+        );
+    }
+}
+
+/// The shapes of `layers` as debug strings, sorted (to compare as multisets).
+fn shape_set(drawn: &[quaternion_playground::picture::Drawn]) -> Vec<String> {
+    let mut all: Vec<String> = drawn.iter().map(|d| format!("{d:?}")).collect();
+    all.sort();
+    all
+}
+
+const LAYER_VIEW: quaternion_playground::picture::Viewport =
+    quaternion_playground::picture::Viewport {
+        width: 640.0,
+        height: 720.0,
+        pixel_ratio: 1.0,
+        emphasis: 1.0,
+    };
+
+#[wasm_bindgen_test(unsupported = test)]
+fn layers_hold_every_shape_of_the_frame_once() {
+    use quaternion_playground::picture::flatten;
+    let s = SlerpScene::default();
+    let layers = s.layers(&LAYER_VIEW, &|_, _| false);
+    assert_eq!(layers.len(), 6, "three kept and three live layers");
+    let kept: Vec<bool> = layers.iter().map(|l| l.key.is_some()).collect();
+    assert_eq!(kept, [true, false, true, false, true, false]);
+    let frame = s.frame(640.0, 720.0, 1.0);
+    let flat = flatten(layers);
+    assert_eq!(flat.len(), frame.len(), "as many shapes as the frame");
+    assert!(
+        shape_set(&flat) == shape_set(&frame),
+        "the same shapes as the frame"
+    );
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn still_layers_keep_their_key_when_only_t_moves_and_change_it_with_the_inputs() {
+    let mut s = SlerpScene::default();
+    let key = |s: &SlerpScene| s.still_key(640.0, 720.0, 1.0);
+    let before = key(&s);
+    s.set_t(0.8).expect("t");
+    assert_eq!(key(&s), before, "t alone keeps the still picture");
+    // A kept layer the renderer still has is left empty; the live ones are not.
+    let layers = s.layers(&LAYER_VIEW, &|_, k| k == before);
+    assert!(layers
+        .iter()
+        .filter(|l| l.key.is_some())
+        .all(|l| l.drawn.is_empty()));
+    assert!(layers
+        .iter()
+        .any(|l| l.key.is_none() && !l.drawn.is_empty()));
+    let mut changed = s.clone();
+    changed.set_end(DVec3::X, 1.0).expect("end");
+    assert_ne!(key(&changed), before, "the end changes it");
+    let mut changed = s.clone();
+    changed.camera_mut().orbit(0.1, 0.0).expect("orbit");
+    assert_ne!(key(&changed), before, "the camera changes it");
+    let mut changed = s.clone();
+    changed.set_traced(0);
+    assert_ne!(key(&changed), before, "the traced axis changes it");
+    assert_ne!(
+        s.still_key(640.0, 700.0, 1.0),
+        before,
+        "the viewport changes it"
+    );
+}
+
+#[cfg(target_arch = "wasm32")]
+mod in_the_browser {
+    use super::*;
+    use crate::common::browser::{canvas, pixel};
+    use quaternion_playground::renderer::Painter;
+
+    /// Every 7th pixel of the canvas, as RGB.
+    fn pixels(ctx: &web_sys::CanvasRenderingContext2d) -> Vec<[u8; 3]> {
+        let mut out = Vec::new();
+        for y in (0..720).step_by(7) {
+            for x in (0..640).step_by(7) {
+                out.push(pixel(ctx, x as f64, y as f64));
+            }
+        }
+        out
+    }
+
+    /// `scene` painted by `painter` (with what it keeps), and by a new painter, as pixels.
+    fn kept_and_fresh(painter: &Painter, scene: &SlerpScene) -> (Vec<[u8; 3]>, Vec<[u8; 3]>) {
+        let layers = scene.layers(&LAYER_VIEW, &|i, k| painter.has(i, k, LAYER_VIEW));
+        painter
+            .paint(layers, LAYER_VIEW, true)
+            .expect("painting works");
+        let fresh = Painter::new(canvas(640, 720));
+        let layers = scene.layers(&LAYER_VIEW, &|_, _| false);
+        fresh
+            .paint(layers, LAYER_VIEW, true)
+            .expect("painting works");
+        (pixels(painter.ctx()), pixels(fresh.ctx()))
+    }
+
+    fn differing(a: &[[u8; 3]], b: &[[u8; 3]]) -> usize {
+        a.iter().zip(b).filter(|(p, q)| p != q).count()
+    }
+
+    #[wasm_bindgen_test]
+    fn kept_sphere_and_plot_are_redrawn_when_an_input_changes_and_kept_when_only_t_moves() {
+        let painter = Painter::new(canvas(640, 720));
+        let mut s = SlerpScene::default();
+        let (first, _) = kept_and_fresh(&painter, &s);
+        s.set_t(0.7).expect("t");
+        let (kept, fresh) = kept_and_fresh(&painter, &s);
+        assert_eq!(
+            differing(&kept, &fresh),
+            0,
+            "t moved: the kept layers are still right"
+        );
+        assert!(differing(&kept, &first) > 0, "and the cube and marks moved");
+        s.set_end(DVec3::new(0.0, 1.0, 0.0), 2.0).expect("end");
+        let (kept, fresh) = kept_and_fresh(&painter, &s);
+        let off = differing(&kept, &fresh);
+        assert_eq!(
+            off, 0,
+            "the end changed: the paths and plot are drawn anew ({off} pixels differ)"
+        );
+        s.camera_mut().orbit(0.3, 0.1).expect("orbit");
+        let (kept, fresh) = kept_and_fresh(&painter, &s);
+        let off = differing(&kept, &fresh);
+        assert_eq!(
+            off, 0,
+            "the camera turned: the sphere is drawn anew ({off} pixels differ)"
         );
     }
 }

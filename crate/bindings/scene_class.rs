@@ -107,19 +107,12 @@ macro_rules! scene_class {
             /// Advances the animation by `dt` seconds and draws. Throws for a non-finite `dt`.
             pub fn frame(&mut self, dt: f64) -> Result<(), wasm_bindgen::JsError> {
                 $crate::scenes::Scene::advance(&mut self.scene, dt).map_err($crate::bindings::js_error)?;
-                self.draw()
+                self.paint(true)
             }
 
-            /// Draws the current state.
+            /// Draws the current state (nothing, if the picture is the one drawn last).
             pub fn draw(&self) -> Result<(), wasm_bindgen::JsError> {
-                let drawn = $crate::scenes::Scene::frame(&self.scene, &self.surface.view)
-                    .map_err($crate::bindings::js_error)?;
-                let view = $crate::scenes::Scene::painted(&self.scene, &self.surface.view);
-                if view == self.surface.view {
-                    return self.surface.paint(&drawn);
-                }
-                $crate::renderer::draw(&self.surface.ctx, &drawn, view)
-                    .map_err(|e| wasm_bindgen::JsError::new(&format!("drawing on the canvas failed: {e:?}")))
+                self.paint(false)
             }
 
             /// Turns the camera by `dYaw` and `dPitch` radians (pitch kept within +-1.5).
@@ -156,6 +149,19 @@ macro_rules! scene_class {
             #[wasm_bindgen(js_name = setEmphasis)]
             pub fn set_emphasis(&mut self, emphasis: f64) -> Result<(), wasm_bindgen::JsError> {
                 self.surface.set_emphasis(emphasis)
+            }
+        }
+
+        impl $class {
+            /// Paints the picture's layers; the ones the painter still has are left out.
+            fn paint(&self, always: bool) -> Result<(), wasm_bindgen::JsError> {
+                let view = $crate::scenes::Scene::painted(&self.scene, &self.surface.view);
+                let painter = &self.surface.painter;
+                let layers = $crate::scenes::Scene::layers(&self.scene, &self.surface.view, &|i, key| {
+                    painter.has(i, key, view)
+                })
+                .map_err($crate::bindings::js_error)?;
+                self.surface.paint(layers, view, always)
             }
         }
     };

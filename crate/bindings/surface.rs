@@ -4,14 +4,14 @@ use wasm_bindgen::JsError;
 use web_sys::CanvasRenderingContext2d;
 
 use super::js;
-use crate::picture::Drawn;
-use crate::renderer::{self, Viewport};
+use crate::picture::Layer;
+use crate::renderer::{Painter, Viewport};
 use crate::scene;
 
-/// A canvas to draw on: the 2D context the page passed in and its viewport. Every scene class
-/// owns one, so several scenes can live on one page.
+/// A canvas to draw on: the painter of the 2D context the page passed in, and its viewport.
+/// Every scene class owns one, so several scenes can live on one page.
 pub struct Surface {
-    pub ctx: CanvasRenderingContext2d,
+    pub painter: Painter,
     pub view: Viewport,
 }
 
@@ -24,7 +24,7 @@ impl Surface {
     ) -> Result<Surface, JsError> {
         scene::check_viewport(width, height, pixel_ratio).map_err(js)?;
         Ok(Surface {
-            ctx,
+            painter: Painter::new(ctx),
             view: Viewport {
                 width,
                 height,
@@ -55,8 +55,10 @@ impl Surface {
         Ok(())
     }
 
-    pub fn paint(&self, drawn: &[Drawn]) -> Result<(), JsError> {
-        renderer::draw(&self.ctx, drawn, self.view)
+    /// Paints `layers` drawn for `view` (unless `always`, not again when unchanged).
+    pub fn paint(&self, layers: Vec<Layer>, view: Viewport, always: bool) -> Result<(), JsError> {
+        self.painter
+            .paint(layers, view, always)
             .map_err(|e| JsError::new(&format!("drawing on the canvas failed: {e:?}")))
     }
 }

@@ -17,7 +17,7 @@ pub mod pros_cons;
 pub mod slerp;
 
 use crate::error::{MathError, MathResult};
-use crate::picture::{Drawn, Viewport};
+use crate::picture::{Drawn, Layer, LayerKey, Viewport};
 use crate::record::{Patch, Record, Refusal};
 use crate::scene::Camera;
 
@@ -63,6 +63,20 @@ pub trait Scene: Default {
 
     /// The shapes of one frame on `view` (CSS pixels; text and lines scaled by its emphasis).
     fn frame(&self, view: &Viewport) -> MathResult<Vec<Drawn>>;
+
+    /// The picture of one frame as layers drawn in order: by default one live layer, the shapes
+    /// of [`Scene::frame`]. A scene whose picture is partly still from frame to frame returns
+    /// its still parts as kept layers ([`Layer::kept`], with a key of the inputs they are drawn
+    /// from); `kept(index, key)` says whether the renderer still has layer `index` drawn with
+    /// `key` on this viewport, and then its shapes may be left out (an empty `drawn`).
+    /// [`Scene::frame`] stays the whole picture, as one list.
+    fn layers(
+        &self,
+        view: &Viewport,
+        _kept: &dyn Fn(usize, LayerKey) -> bool,
+    ) -> MathResult<Vec<Layer>> {
+        Ok(vec![Layer::live(self.frame(view)?)])
+    }
 
     /// The viewport the renderer draws the frame with: `view`, unless the scene fits the
     /// emphasis to its layout (then text and lines are drawn with that emphasis).

@@ -15,7 +15,9 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{finite, MathResult};
 use crate::interpolation::{lerp, nlerp, slerp, slerp_power, Path};
-use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape, BACKGROUND};
+use crate::picture::{
+    sort_far_to_near, Align, Drawn, Layer, LayerKey, Paint, Rgb, Shape, Viewport, BACKGROUND,
+};
 use crate::quaternion::{
     add, components, conjugate, dot, hamilton_product, norm, normalize, rotate_vector, sub,
     vector_length, vector_part, IDENTITY,
@@ -93,6 +95,10 @@ pub const POWER_COLOR: Rgb = [235, 238, 245];
 pub const SWEEP_PER_SECOND: f64 = 0.25;
 /// Steps of `t` between the marks on each path (marks at t = 0, 0.1, ..., 1).
 pub const MARKS: usize = 10;
+/// Samples of `t` in the speed plot.
+pub const PLOT_SAMPLES: usize = 80;
+/// The methods whose speed is plotted (slerp in the power form would lie on slerp's curve).
+const PLOTTED: [Method; 3] = [Method::Lerp, Method::Nlerp, Method::Slerp];
 /// Half the step of the central finite difference of the rotation angle.
 pub const SPEED_STEP: f64 = 1e-4;
 /// Below this `|q|` the angular speed is not computed (see [`SlerpScene::angular_speed`]).
@@ -174,7 +180,7 @@ pub fn rotation_between(a: DQuat, b: DQuat) -> Option<f64> {
 }
 
 /// The state of the interpolation scene.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SlerpScene {
     start: Orientation,
     end: Orientation,
@@ -190,6 +196,49 @@ pub struct SlerpScene {
     degrees: bool,
     drag: Drag,
     play: bool,
+    /// The speed plot's largest value for the still picture's key (it takes every curve).
+    plot_scale: PlotScale,
+}
+
+/// A remembered value, not part of the state: scenes with equal state are equal whatever it
+/// holds.
+#[derive(Debug, Clone, Default)]
+struct PlotScale(std::cell::Cell<Option<(LayerKey, f64)>>);
+
+impl PartialEq for PlotScale {
+    fn eq(&self, _: &PlotScale) -> bool {
+        true
+    }
+}
+
+impl PlotScale {
+    fn get(&self) -> Option<(LayerKey, f64)> {
+        self.0.get()
+    }
+
+    fn set(&self, value: Option<(LayerKey, f64)>) {
+        self.0.set(value);
+    }
+}
+
+/// Which shapes of the picture to list: those that stay while only `t` moves (the sphere, the
+/// paths and their marks, the legend, the plot's curves), those that move with `t` (the cube
+/// and its axes, the marks at `t`, the `t` label, the plot's line and marks at `t`), or both.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    Still,
+    Moving,
+    Both,
+}
+
+impl Part {
+    fn still(self) -> bool {
+        self != Part::Moving
+    }
+
+    fn moving(self) -> bool {
+        self != Part::Still
+    }
 }
 
 /// What dragging the picture does: orbit the camera or turn one of the orientations.
@@ -239,6 +288,7 @@ impl Default for SlerpScene {
             degrees: false,
             drag: Drag::Orbit,
             play: true,
+            plot_scale: PlotScale::default(),
         }
     }
 }
@@ -487,16 +537,94 @@ impl SlerpScene {
     /// The primitives of one frame on a `width` x `height` viewport (CSS pixels), with text and
     /// spacing scaled by `emphasis`: the sphere and paths in the top part, the speed plot below.
     pub fn frame(&self, width: f64, height: f64, emphasis: f64) -> Vec<Drawn> {
+        self.shapes(Part::Both, width, height, emphasis)
+    }
+
+    /// The shapes of `part` of the frame (see [`SlerpScene::frame`]), sorted far to near.
+    pub fn shapes(&self, part: Part, width: f64, height: f64, emphasis: f64) -> Vec<Drawn> {
         let e = emphasis;
         let split = sphere_height(height);
-        let mut drawn = Vec::with_capacity(1200);
-        self.draw_sphere(&mut drawn, width, split);
-        self.draw_paths(&mut drawn, width, split);
-        self.draw_object(&mut drawn, width, split);
-        self.draw_legend(&mut drawn, width, split, e);
-        self.draw_plot(&mut drawn, width, split, height, e);
+        let mut drawn = Vec::with_capacity(if part == Part::Moving { 64 } else { 1200 });
+        if part.still() {
+            self.draw_sphere(&mut drawn, width, split);
+        }
+        self.draw_paths(&mut drawn, part, width, split);
+        if part.moving() {
+            self.draw_object(&mut drawn, width, split);
+        }
+        self.draw_legend(&mut drawn, part, width, split, e);
+        self.draw_plot(
+            &mut drawn,
+            part,
+            width,
+            split,
+            height,
+            e,
+            self.still_key(width, height, e),
+        );
         sort_far_to_near(&mut drawn);
         drawn
+    }
+
+    /// The key of everything the still part of the picture is drawn from: all the state but
+    /// `t` (and the drag mode and Play, which draw nothing), and the viewport.
+    pub fn still_key(&self, width: f64, height: f64, emphasis: f64) -> LayerKey {
+        let c = self.camera;
+        LayerKey::default()
+            .add_all(&self.start_given)
+            .add_all(&self.end_given)
+            .add_all(&[self.start.angle, self.end.angle])
+            .add_all(&[f64::from(self.path as u8), f64::from(self.follow as u8)])
+            .add_all(&[self.traced as f64, f64::from(u8::from(self.degrees))])
+            .add_all(&[c.yaw, c.pitch, c.distance, c.fov, width, height, emphasis])
+    }
+
+    /// The picture as layers: the still shapes in three kept layers (behind the sphere's
+    /// translucent disk; the disk and the grid's front half; the front of the sphere, the
+    /// legend and the plot), the moving ones in live layers between them (behind the disk; the
+    /// cube's faces and what is as deep, which the paths cover; the rest, over everything).
+    /// `kept(index, key)`: whether the renderer still has layer `index` drawn with `key`.
+    pub fn layers(&self, view: &Viewport, kept: &dyn Fn(usize, LayerKey) -> bool) -> Vec<Layer> {
+        let (w, h, e) = (view.width, view.height, view.emphasis);
+        let key = self.still_key(w, h, e);
+        let d = self.camera.distance;
+        // The cube's faces are never nearer than its half size (0.2) in front of its centre.
+        let cube_front = d - 0.2 - 1e-9;
+        let disk_front = d - 1e-6;
+        let mut still = [Vec::new(), Vec::new(), Vec::new()];
+        if ![0, 2, 4].iter().all(|i| kept(*i, key)) {
+            for item in self.shapes(Part::Still, w, h, e) {
+                let band = if item.depth > d {
+                    0
+                } else if item.depth >= disk_front {
+                    1
+                } else {
+                    2
+                };
+                still[band].push(item);
+            }
+        }
+        let mut moving = [Vec::new(), Vec::new(), Vec::new()];
+        for item in self.shapes(Part::Moving, w, h, e) {
+            let band = if item.depth > d {
+                0
+            } else if item.depth >= cube_front {
+                1
+            } else {
+                2
+            };
+            moving[band].push(item);
+        }
+        let [s0, s1, s2] = still;
+        let [m0, m1, m2] = moving;
+        vec![
+            Layer::kept(key, s0),
+            Layer::live(m0),
+            Layer::kept(key, s1),
+            Layer::live(m1),
+            Layer::kept(key, s2),
+            Layer::live(m2),
+        ]
     }
 
     fn draw_sphere(&self, drawn: &mut Vec<Drawn>, width: f64, height: f64) {
@@ -553,7 +681,7 @@ impl SlerpScene {
         });
     }
 
-    fn draw_paths(&self, drawn: &mut Vec<Drawn>, width: f64, height: f64) {
+    fn draw_paths(&self, drawn: &mut Vec<Drawn>, part: Part, width: f64, height: f64) {
         let camera = &self.camera;
         let project = |p: DVec3| camera.project(p, width, height);
         const SAMPLES: usize = 60;
@@ -566,6 +694,15 @@ impl SlerpScene {
                 Method::Slerp => (5.0, false),
                 Method::SlerpPower => (1.2, true),
             };
+            if part.moving() {
+                if let Some(p) = self.traced_point(method, self.t) {
+                    let s = project(p);
+                    drawn.push(mark(method, [s.x, s.y], s.depth - bias - 0.03, 1.9));
+                }
+            }
+            if !part.still() {
+                continue;
+            }
             let points: Vec<Option<DVec3>> = (0..=SAMPLES)
                 .map(|i| self.traced_point(method, i as f64 / SAMPLES as f64))
                 .collect();
@@ -594,10 +731,9 @@ impl SlerpScene {
                     drawn.push(mark(method, [s.x, s.y], s.depth - bias - 0.01, 1.0));
                 }
             }
-            if let Some(p) = self.traced_point(method, self.t) {
-                let s = project(p);
-                drawn.push(mark(method, [s.x, s.y], s.depth - bias - 0.03, 1.9));
-            }
+        }
+        if !part.still() {
+            return;
         }
         // Where the paths start and end.
         // q0 a little above its point and q1 below, so both show when they coincide.
@@ -711,7 +847,22 @@ impl SlerpScene {
         }
     }
 
-    fn draw_legend(&self, drawn: &mut Vec<Drawn>, width: f64, height: f64, e: f64) {
+    fn draw_legend(&self, drawn: &mut Vec<Drawn>, part: Part, width: f64, height: f64, e: f64) {
+        if part.moving() {
+            let mut d = Drawn::text(
+                -1.2,
+                [width - 12.0, 16.0 + 19.0 * e],
+                format!("t = {:.2}", self.t),
+                12.5,
+                [200, 208, 225],
+                Align::Right,
+            );
+            d.paint = d.paint.with_stroke(BACKGROUND, 1.0, 3.0);
+            drawn.push(d);
+        }
+        if !part.still() {
+            return;
+        }
         let x = 14.0 * e.min(1.3);
         for (i, method) in Method::ALL.into_iter().enumerate() {
             let y = height - 14.0 - 19.0 * e * (3 - i) as f64;
@@ -747,34 +898,48 @@ impl SlerpScene {
         );
         d.paint = d.paint.with_stroke(BACKGROUND, 1.0, 3.0);
         drawn.push(d);
-        let mut d = Drawn::text(
-            -1.2,
-            [width - 12.0, 16.0 + 19.0 * e],
-            format!("t = {:.2}", self.t),
-            12.5,
-            [200, 208, 225],
-            Align::Right,
-        );
-        d.paint = d.paint.with_stroke(BACKGROUND, 1.0, 3.0);
-        drawn.push(d);
     }
 
-    fn draw_plot(&self, drawn: &mut Vec<Drawn>, width: f64, top: f64, height: f64, e: f64) {
-        let panel = [[0.0, top], [width, top], [width, height], [0.0, height]];
-        drawn.push(Drawn {
-            depth: -2.0,
-            shape: Shape::Polygon {
-                points: panel.to_vec(),
-            },
-            paint: Paint::fill([22, 27, 40], 1.0),
-        });
-        drawn.push(Drawn::line(
-            -2.1,
-            [0.0, top],
-            [width, top],
-            [60, 70, 95],
-            1.0,
-        ));
+    /// The angular speed of lerp, nlerp and slerp at the plot's samples of `t`.
+    fn speed_curves(&self) -> Vec<Vec<Option<f64>>> {
+        PLOTTED
+            .iter()
+            .map(|m| {
+                (0..=PLOT_SAMPLES)
+                    .map(|i| self.angular_speed(*m, i as f64 / PLOT_SAMPLES as f64))
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn draw_plot(
+        &self,
+        drawn: &mut Vec<Drawn>,
+        part: Part,
+        width: f64,
+        top: f64,
+        height: f64,
+        e: f64,
+        key: LayerKey,
+    ) {
+        if part.still() {
+            let panel = [[0.0, top], [width, top], [width, height], [0.0, height]];
+            drawn.push(Drawn {
+                depth: -2.0,
+                shape: Shape::Polygon {
+                    points: panel.to_vec(),
+                },
+                paint: Paint::fill([22, 27, 40], 1.0),
+            });
+            drawn.push(Drawn::line(
+                -2.1,
+                [0.0, top],
+                [width, top],
+                [60, 70, 95],
+                1.0,
+            ));
+        }
         let left = 24.0 + 56.0 * e;
         let right = width - 14.0;
         let y0 = height - 12.0 - 18.0 * e;
@@ -782,25 +947,65 @@ impl SlerpScene {
         if right - left < 20.0 || y0 - y1 < 10.0 {
             return;
         }
-        const SAMPLES: usize = 80;
-        let plotted = [Method::Lerp, Method::Nlerp, Method::Slerp];
-        let curves: Vec<Vec<Option<f64>>> = plotted
-            .iter()
-            .map(|m| {
-                (0..=SAMPLES)
-                    .map(|i| self.angular_speed(*m, i as f64 / SAMPLES as f64))
-                    .collect()
-            })
-            .collect();
-        let largest = curves
-            .iter()
-            .flatten()
-            .flatten()
-            .fold(0.0_f64, |m, v| m.max(*v));
-        let largest = if largest > SPEED_NOISE { largest } else { 0.0 };
+        const SAMPLES: usize = PLOT_SAMPLES;
+        let plotted = PLOTTED;
+        let largest_of = |curves: &[Vec<Option<f64>>]| {
+            let largest = curves
+                .iter()
+                .flatten()
+                .flatten()
+                .fold(0.0_f64, |m, v| m.max(*v));
+            if largest > SPEED_NOISE {
+                largest
+            } else {
+                0.0
+            }
+        };
+        let curves = if part.still() {
+            self.speed_curves()
+        } else {
+            Vec::new()
+        };
+        let largest = match self.plot_scale.get() {
+            Some((k, largest)) if k == key => largest,
+            _ => {
+                let largest = if part.still() {
+                    largest_of(&curves)
+                } else {
+                    largest_of(&self.speed_curves())
+                };
+                self.plot_scale.set(Some((key, largest)));
+                largest
+            }
+        };
         let top_value = if largest > 0.0 { largest * 1.2 } else { 1.0 };
         let sx = |t: f64| left + (right - left) * t;
         let sy = |v: f64| y0 - (y0 - y1) * (v / top_value);
+        if part.moving() {
+            // Now: a dashed line at the current t, a mark on each curve.
+            let mut now = Drawn::line(
+                -2.8,
+                [sx(self.t), y0],
+                [sx(self.t), y1],
+                [200, 208, 225],
+                1.0,
+            );
+            now.paint.dashed = true;
+            drawn.push(now);
+            for (order, method) in plotted.iter().enumerate() {
+                if let Some(v) = self.angular_speed(*method, self.t) {
+                    drawn.push(mark(
+                        *method,
+                        [sx(self.t), sy(v)],
+                        -3.5 - 0.1 * order as f64,
+                        1.2,
+                    ));
+                }
+            }
+        }
+        if !part.still() {
+            return;
+        }
         let axis_color: Rgb = [150, 160, 185];
         drawn.push(Drawn::line(-2.2, [left, y0], [right, y0], axis_color, 1.0));
         drawn.push(Drawn::line(-2.2, [left, y0], [left, y1], axis_color, 1.0));
@@ -876,26 +1081,6 @@ impl SlerpScene {
                 }
             }
             flush(&mut run, drawn);
-        }
-        // Now: a dashed line at the current t, a mark on each curve.
-        let mut now = Drawn::line(
-            -2.8,
-            [sx(self.t), y0],
-            [sx(self.t), y1],
-            [200, 208, 225],
-            1.0,
-        );
-        now.paint.dashed = true;
-        drawn.push(now);
-        for (order, method) in plotted.iter().enumerate() {
-            if let Some(v) = self.angular_speed(*method, self.t) {
-                drawn.push(mark(
-                    *method,
-                    [sx(self.t), sy(v)],
-                    -3.5 - 0.1 * order as f64,
-                    1.2,
-                ));
-            }
         }
         // Which curve is which, in a row under the title: slerp's is the flat one.
         let mut x = right;
@@ -1104,6 +1289,14 @@ impl crate::scenes::Scene for SlerpScene {
             view.height,
             view.emphasis,
         ))
+    }
+
+    fn layers(
+        &self,
+        view: &Viewport,
+        kept: &dyn Fn(usize, LayerKey) -> bool,
+    ) -> MathResult<Vec<Layer>> {
+        Ok(SlerpScene::layers(self, view, kept))
     }
 
     fn camera_mut(&mut self) -> Option<&mut Camera> {
