@@ -214,7 +214,7 @@ pub struct Viewport {
 }
 
 /// A key that sums up the inputs a [`Layer`] is drawn from: equal keys, equal shapes. Feed it
-/// every number and choice the layer's shapes depend on ([`LayerKey::add`]); it is FNV-1a over
+/// every number and choice the layer's shapes depend on ([`LayerKey::with`]); it is FNV-1a over
 /// their bits, so `0.0` and `-0.0` differ and NaN equals itself.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct LayerKey(pub u64);
@@ -226,8 +226,8 @@ impl Default for LayerKey {
 }
 
 impl LayerKey {
-    /// The key with the bits of `value` added.
-    pub fn add(self, value: f64) -> LayerKey {
+    /// The key with the bits of `value` added to it.
+    pub fn with(self, value: f64) -> LayerKey {
         let mut h = self.0;
         for byte in value.to_bits().to_le_bytes() {
             h ^= u64::from(byte);
@@ -237,8 +237,8 @@ impl LayerKey {
     }
 
     /// The key with every value of `values` added, in order.
-    pub fn add_all(self, values: &[f64]) -> LayerKey {
-        values.iter().fold(self, |k, v| k.add(*v))
+    pub fn with_all(self, values: &[f64]) -> LayerKey {
+        values.iter().fold(self, |k, v| k.with(*v))
     }
 }
 

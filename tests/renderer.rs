@@ -301,8 +301,8 @@ mod in_the_browser {
     fn kept_layer_shows_its_pixels_without_its_shapes_and_is_redrawn_when_its_key_changes() {
         let ctx = canvas(W as u32, H as u32);
         let painter = Painter::new(ctx.clone());
-        let one = LayerKey::default().add(1.0);
-        let two = LayerKey::default().add(2.0);
+        let one = LayerKey::default().with(1.0);
+        let two = LayerKey::default().with(2.0);
         assert!(
             !painter.has(0, one, VIEW),
             "nothing is kept before the first paint"

@@ -618,7 +618,7 @@ fn still_layers_keep_their_key_when_only_t_moves_and_change_it_with_the_inputs()
 }
 
 #[cfg(target_arch = "wasm32")]
-mod in_the_browser {
+mod layers_in_the_browser {
     use super::*;
     use crate::common::browser::{canvas, pixel};
     use quaternion_playground::renderer::Painter;

@@ -571,12 +571,12 @@ impl SlerpScene {
     pub fn still_key(&self, width: f64, height: f64, emphasis: f64) -> LayerKey {
         let c = self.camera;
         LayerKey::default()
-            .add_all(&self.start_given)
-            .add_all(&self.end_given)
-            .add_all(&[self.start.angle, self.end.angle])
-            .add_all(&[f64::from(self.path as u8), f64::from(self.follow as u8)])
-            .add_all(&[self.traced as f64, f64::from(u8::from(self.degrees))])
-            .add_all(&[c.yaw, c.pitch, c.distance, c.fov, width, height, emphasis])
+            .with_all(&self.start_given)
+            .with_all(&self.end_given)
+            .with_all(&[self.start.angle, self.end.angle])
+            .with_all(&[f64::from(self.path as u8), f64::from(self.follow as u8)])
+            .with_all(&[self.traced as f64, f64::from(u8::from(self.degrees))])
+            .with_all(&[c.yaw, c.pitch, c.distance, c.fov, width, height, emphasis])
     }
 
     /// The picture as layers: the still shapes in three kept layers (behind the sphere's
