@@ -1,5 +1,6 @@
 // The example course page's own script: it points the iframe at embed.html with this page's
-// origin on the allow-list, and drives it with the playground's postMessage API.
+// origin on the allow-list, drives it with the playground's postMessage API, and gives the
+// frame the height of its content (the frame's `quat-playground:resize` messages).
 const frame = /** @type {HTMLIFrameElement} */ (document.getElementById('axis-angle-frame'));
 const output = document.getElementById('frame-state');
 const src = new URL(frame.dataset.src, location.href);
@@ -14,6 +15,8 @@ window.addEventListener('message', (event) => {
   const data = event.data;
   if (!data || typeof data !== 'object') return;
   if (data.type === 'quat-playground:ready') document.documentElement.dataset.frameReady = 'true';
+  // The frame's content height: the frame takes it, so it never scrolls inside.
+  if (data.type === 'quat-playground:resize' && Number.isFinite(data.height) && data.height > 0) frame.style.height = `${Math.min(data.height, 20000)}px`;
   if (data.type === 'quat-playground:state') {
     waiting.get(data.id)?.(data);
     waiting.delete(data.id);

@@ -9,12 +9,17 @@
 //   { type: 'quat-playground:set-state', state: { t: 0.5, ... } }  changes the parameters given
 //   { type: 'quat-playground:get-state', id }                      answers with
 //   { type: 'quat-playground:state', id, scene, state, link, messages }
-// and posts { type: 'quat-playground:ready', scene } to them when it has started. Every other
-// message is ignored.
-import init, * as core from './pkg/quaternion_playground.js';
-import { errorText } from './lib/dom.js';
+// and posts { type: 'quat-playground:ready', scene } to them when it has started, and
+// { type: 'quat-playground:resize', height } (CSS pixels) whenever the height of its content
+// changes, so that the host can size the frame. Every other message is ignored.
+//
+// `compact=1` shows the picture, the formula and the controls only (no intro, share buttons,
+// presets or readout list). If the core cannot load, the frame says why and how to fix it
+// (lib/load-core.js; public/embed-check.js when this module itself cannot load).
+import * as core from './pkg/quaternion_playground.js';
 import { createSettings } from './lib/settings.js';
-import { hostScene } from './lib/host.js';
+import { hostScene, takeCompact } from './lib/host.js';
+import { loadCore, loadFailure } from './lib/load-core.js';
 import { quote } from './lib/state.js';
 import { parseOrigins, controlMessage, statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
@@ -24,10 +29,35 @@ import { startOffline } from './lib/offline.js';
 const root = document.getElementById('scene-root');
 const status = document.getElementById('app-status');
 
+/**
+ * Posts the height of the page's content to the host's allowed origins, now and whenever it
+ * changes (only to those origins, as every other message; none without `origins=`).
+ */
+function postHeight(origins) {
+  if (!origins.length || typeof ResizeObserver !== 'function') return;
+  let last = -1;
+  const send = () => {
+    // The content's height, not the frame's: the page's own box has no minimum height.
+    const height = Math.ceil(document.documentElement.getBoundingClientRect().height);
+    if (height === last) return;
+    last = height;
+    for (const origin of origins) {
+      try {
+        window.parent.postMessage({ type: 'quat-playground:resize', height }, origin);
+      } catch {
+        // not framed by that origin: the message is dropped
+      }
+    }
+  };
+  new ResizeObserver(send).observe(document.documentElement);
+  send();
+}
+
 async function main() {
-  await init();
-  const params = new URLSearchParams(location.search);
-  const messages = [];
+  const { notice } = await loadCore();
+  const { pairs, compact, messages } = takeCompact(new URLSearchParams(location.search));
+  const params = new URLSearchParams(pairs);
+  document.documentElement.classList.toggle('compact', compact === true);
   const id = params.get('scene');
   let scene = SCENES.find((s) => s.id === id);
   if (!scene) {
@@ -49,14 +79,15 @@ async function main() {
     share: { base },
     onChange: (link) => {
       try {
-        history.replaceState(null, '', `?scene=${encodeURIComponent(scene.id)}&${link}${params.has('origins') ? `&origins=${encodeURIComponent(params.get('origins'))}` : ''}`);
+        const keep = `${compact === null ? '' : `&compact=${compact ? 1 : 0}`}${params.has('origins') ? `&origins=${encodeURIComponent(params.get('origins'))}` : ''}`;
+        history.replaceState(null, '', `?scene=${encodeURIComponent(scene.id)}&${link}${keep}`);
       } catch {
         // a sandboxed frame (origin "null") may not change its address; the link still copies
       }
     },
   });
   const shown = host.load(params);
-  if (messages.length) status.textContent = `${messages.join('; ')}.`;
+  status.textContent = [messages.length ? `${messages.join('; ')}.` : '', notice].filter(Boolean).join(' ');
 
   window.addEventListener('message', (event) => {
     const reply = controlMessage(event, { origins, scene, host });
@@ -70,7 +101,8 @@ async function main() {
       // not framed by that origin: the message is dropped
     }
   }
-  window.__qp = { scene: scene.id, host, messages: [...messages, ...shown] };
+  postHeight(origins);
+  window.__qp = { scene: scene.id, host, messages: [...messages, ...shown], notice };
   // Ready once the formulas (KaTeX, loaded after the first frame) are typeset too.
   await formulasTypeset();
   document.documentElement.dataset.ready = 'true';
@@ -79,6 +111,7 @@ async function main() {
 }
 
 main().catch((err) => {
-  status.textContent = `The WebAssembly core could not start: ${errorText(err)}`;
+  // In place of the scene: what failed, and the fix (a LoadError says both).
+  root.replaceChildren(loadFailure(err));
   console.error(err);
 });

@@ -8,10 +8,15 @@
 // changes that part of the scene. Several elements on a page are independent: each has its own
 // shadow root, canvas, scene object in the WASM core and settings; they share only the loaded
 // WASM module. Scripts may also use `element.state` (read) and `element.setState({ t: 0.5 })`.
-import init, * as core from './pkg/quaternion_playground.js';
+// The attribute `compact` (or compact="1") shows the picture, the formula and the controls only.
+// If the core cannot load, the element says why and how to fix it (lib/load-core.js). If this
+// module itself cannot load (no CORS header on another origin), no code of ours runs: the
+// element is never upgraded, and shows only what the host put inside it (README, "Embedding").
+import * as core from './pkg/quaternion_playground.js';
 import { el, errorText } from './lib/dom.js';
 import { createSettings } from './lib/settings.js';
-import { hostScene, attributePairs } from './lib/host.js';
+import { hostScene, attributePairs, takeCompact } from './lib/host.js';
+import { loadCore as loadWasm, loadFailure } from './lib/load-core.js';
 import { quote, SETTING_PARAMS } from './lib/state.js';
 import { statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
@@ -20,12 +25,14 @@ import { formulasTypeset } from './lib/formula.js';
 const STYLE_URL = new URL('./style.css', import.meta.url).href;
 const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
 
-let ready = null;
-/** The WASM core, loaded once for every element of the page. */
-const loadCore = () => (ready ??= init().then(() => core));
+/** The WASM core, loaded once for every element of the page; `{ core, notice }`. */
+const loadCore = () => loadWasm().then(({ notice }) => ({ core, notice }));
 
-/** Every attribute name an element reacts to: the scene and every scene's parameters. */
-const OBSERVED = [...new Set(['scene', 'v', ...Object.keys(SETTING_PARAMS), ...SCENES.flatMap((s) => s.paramNames ?? Object.keys(s.params))])];
+/** Attributes that are the host page's, not link parameters. */
+const HOST_ATTRIBUTE = (n) => n === 'class' || n === 'id' || n === 'style' || n === 'hidden' || n === 'slot' || n === 'part' || n === 'title' || n === 'lang' || n === 'tabindex' || n.startsWith('aria-') || n.startsWith('data-');
+
+/** Every attribute name an element reacts to: the scene, compact and every scene's parameters. */
+const OBSERVED = [...new Set(['scene', 'v', 'compact', ...Object.keys(SETTING_PARAMS), ...SCENES.flatMap((s) => s.paramNames ?? Object.keys(s.params))])];
 
 export class QuatPlayground extends HTMLElement {
   static observedAttributes = OBSERVED;
@@ -62,6 +69,10 @@ export class QuatPlayground extends HTMLElement {
       this.#mount();
       return;
     }
+    if (name === 'compact') {
+      this.#applyCompact();
+      return;
+    }
     // Several attributes set in a row are applied together.
     this.#pending ??= new Map();
     this.#pending.set(name, after);
@@ -87,7 +98,15 @@ export class QuatPlayground extends HTMLElement {
   }
 
   #show(messages) {
-    this.#status.textContent = messages.length ? `${messages.join('; ')}.` : '';
+    this.#status.textContent = messages.length ? `${messages.map((m) => m.replace(/\.$/, '')).join('; ')}.` : '';
+    return messages;
+  }
+
+  /** `compact` (or compact="1") on; absent or "0" off. Returns the message for a bad value. */
+  #applyCompact() {
+    const value = this.getAttribute('compact');
+    const { compact, messages } = takeCompact(value === null ? [] : [['compact', value]]);
+    this.#frame.classList.toggle('compact', compact === true);
     return messages;
   }
 
@@ -102,17 +121,21 @@ export class QuatPlayground extends HTMLElement {
   async #mount() {
     const generation = ++this.#generation;
     this.#unmount();
-    let coreModule;
+    const messages = this.#applyCompact();
+    let loaded;
     try {
-      coreModule = await loadCore();
+      loaded = await loadCore();
     } catch (err) {
-      this.#show([`The WebAssembly core could not start: ${errorText(err)}`]);
+      if (generation !== this.#generation || !this.isConnected) return;
+      // In place of the scene: what failed, and the fix (a LoadError says both).
+      this.#root.replaceChildren(loadFailure(err));
+      this.dataset.failed = 'true';
       console.error(err);
       return;
     }
     if (generation !== this.#generation || !this.isConnected) return;
     const id = this.getAttribute('scene');
-    const messages = [];
+    if (loaded.notice) messages.push(loaded.notice);
     let scene = SCENES.find((s) => s.id === id);
     if (!scene) {
       messages.push(id === null ? 'no scene was named (scene="..."); showing the first one' : `there is no scene ${quote(id)}; showing the first one`);
@@ -124,8 +147,8 @@ export class QuatPlayground extends HTMLElement {
       const settings = createSettings({ persist: false });
       // Lecture-hall mode (lecture="1"): large text and thick lines inside this element only.
       settings.subscribe((s) => this.#frame.classList.toggle('lecture', s.lecture));
-      this.#host = hostScene(this.#root, scene, { core: coreModule, settings, share: { base: BASE } });
-      this.#host.load(attributePairs(this).filter(([n]) => n !== 'class' && n !== 'id' && n !== 'style' && n !== 'hidden' && !n.startsWith('aria-') && !n.startsWith('data-')));
+      this.#host = hostScene(this.#root, scene, { core: loaded.core, settings, share: { base: BASE } });
+      this.#host.load(attributePairs(this).filter(([n]) => !HOST_ATTRIBUTE(n) && n !== 'compact'));
     } catch (err) {
       messages.push(`This scene could not start: ${errorText(err)}`);
       console.error(err);
@@ -139,6 +162,7 @@ export class QuatPlayground extends HTMLElement {
   }
 
   #unmount() {
+    delete this.dataset.failed;
     if (!this.#host) return;
     try {
       this.#host.unmount();

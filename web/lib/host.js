@@ -98,6 +98,30 @@ export function hostScene(root, scene, { core, settings, onChange = () => {}, sh
   };
 }
 
+/**
+ * Takes the `compact` parameter out of link pairs (it says how an embed looks, not what the
+ * scene shows, so it is not part of the scene's state or its link). `compact=1` shows the
+ * picture, the formula and the controls only (README, "Embedding"). Returns
+ * `{ pairs (the others), compact (true, false, or null when not given), messages }`.
+ * @param {Iterable<[string, string]>} pairs
+ */
+export function takeCompact(pairs) {
+  const rest = [];
+  const messages = [];
+  let compact = null;
+  for (const [name, value] of pairs) {
+    if (name !== 'compact') {
+      rest.push([name, value]);
+      continue;
+    }
+    const t = String(value).trim().toLowerCase();
+    if (t === '1' || t === 'true' || t === '') compact = true;
+    else if (t === '0' || t === 'false') compact = false;
+    else messages.push(`compact: ${quote(value)} is not 1 or 0; the full layout is shown`);
+  }
+  return { pairs: rest, compact, messages };
+}
+
 /** `[name, value]` pairs of an element's attributes (for the custom element). */
 export const attributePairs = (element) => Array.from(element.attributes, (a) => [a.name, a.value]);
 
