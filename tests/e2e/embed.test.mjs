@@ -220,7 +220,7 @@ describe('links', () => {
       await page.locator('[data-action="copy-embed"]').click();
       const iframe = await page.locator('[data-share="iframe"]').inputValue();
       const element = await page.locator('[data-share="element"]').inputValue();
-      assert.match(iframe, new RegExp(`^<iframe src="${site.url}embed\\.html\\?scene=${id}&amp;v=1&amp;[^"]+" title="[^"]+" width="\\d+" height="\\d+" sandbox="allow-scripts"`), `${id}: the iframe snippet`);
+      assert.match(iframe, new RegExp(`^<iframe src="${site.url}embed\\.html\\?scene=${id}&amp;v=1&amp;[^"]+" title="[^"]+" width="100%" height="\\d+" sandbox="allow-scripts"`), `${id}: the iframe snippet`);
       assert.match(element, new RegExp(`^<script type="module" src="${site.url}quat-playground\\.js"></script>\\n<quat-playground scene="${id}" v="1" `), `${id}: the element snippet`);
       await assertClean(page, problems, `${id} from a link`);
       await context.close();

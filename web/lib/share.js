@@ -1,28 +1,50 @@
 // "Copy link" and "Copy embed code": the current state as a link to the full page, and as the
 // two embed snippets (a sandboxed iframe and the custom element), shown in read-only fields
 // and copied to the clipboard where the browser allows it (a sandboxed frame may not).
+// The embed code leaves out the copier's display settings (lecture-hall mode, component order,
+// angle unit, decimals) unless "Include my display settings" is ticked: an embed should open
+// as the lecture writes it, not as one person set up their laptop.
 import { el } from './dom.js';
+import { SETTING_PARAMS } from './state.js';
 
 let nextId = 0;
 
 /** Escapes text for an HTML attribute value in double quotes (for the snippets only). */
 const attr = (text) => String(text).replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
 
+/** Link parameters `query` without the display settings (order, unit, digits, lecture). */
+export function withoutSettings(query) {
+  return query
+    .split('&')
+    .filter((part) => !Object.hasOwn(SETTING_PARAMS, decodeURIComponent(part.split('=')[0])))
+    .join('&');
+}
+
 /**
- * The three texts for scene `id` and link parameters `query` (from writeState), with `base`
- * the folder the playground is served from (a URL ending in "/").
+ * The texts for scene `id` and link parameters `query` (from writeState), with `base` the
+ * folder the playground is served from (a URL ending in "/"): `page` (the link), `embed` (the
+ * frame's address), and the two snippets. With `settings: false` the snippets leave the
+ * display settings out (the link keeps them). The frame takes the width of its column; the
+ * element holds a link to the scene, which shows only if its module cannot load.
  */
-export function shareTexts(id, query, base, title) {
-  const params = new URLSearchParams(query);
+export function shareTexts(id, query, base, title, { settings = true } = {}) {
+  const embedQuery = settings ? query : withoutSettings(query);
+  const params = new URLSearchParams(embedQuery);
   const page = new URL(`index.html#${id}?${query}`, base).href;
-  const embed = new URL(`embed.html?scene=${encodeURIComponent(id)}&${query}`, base).href;
-  const iframe = `<iframe src="${attr(embed)}" title="${attr(`Quaternion Playground: ${title}`)}" width="960" height="640" sandbox="allow-scripts" loading="lazy"></iframe>`;
+  const embed = new URL(`embed.html?scene=${encodeURIComponent(id)}&${embedQuery}`, base).href;
+  const iframe = `<iframe src="${attr(embed)}" title="${attr(`Quaternion Playground: ${title}`)}" width="100%" height="640" sandbox="allow-scripts" loading="lazy"></iframe>`;
   const attrs = [`scene="${attr(id)}"`, ...Array.from(params, ([n, v]) => `${n}="${attr(v)}"`)].join(' ');
-  const element = `<script type="module" src="${attr(new URL('quat-playground.js', base).href)}"></script>\n<quat-playground ${attrs}></quat-playground>`;
+  const fallback = `<a href="${attr(new URL(`index.html#${id}?${embedQuery}`, base).href)}">Quaternion Playground: ${attr(title)}</a>`;
+  const element = `<script type="module" src="${attr(new URL('quat-playground.js', base).href)}"></script>\n<quat-playground ${attrs}>${fallback}</quat-playground>`;
   return { page, embed, iframe, element };
 }
 
 async function copy(text) {
+  // A frame whose host does not allow clipboard-write (a sandboxed or cross-origin frame): the
+  // browser would refuse, with an error in the console; the text is there to copy by hand.
+  const doc = /** @type {any} */ (document);
+  const policy = doc.permissionsPolicy ?? doc.featurePolicy;
+  if (policy && !policy.allowsFeature('clipboard-write')) return false;
   try {
     await navigator.clipboard.writeText(text);
     return true;
@@ -45,12 +67,28 @@ export function shareBar({ scene, link, base }) {
     area.value = value;
     return el('div', { class: 'field share-field' }, el('label', { for: fieldId }, label), area);
   };
-  async function open(kind) {
-    const texts = shareTexts(scene.id, link(), base, scene.title);
+  // Whether the embed code carries the copier's display settings (off until they ask).
+  let withSettings = false;
+  const settingsBox = () => {
+    const boxId = `${id}-settings`;
+    const box = el('input', {
+      id: boxId,
+      type: 'checkbox',
+      dataset: { share: 'settings' },
+      onchange: () => {
+        withSettings = box.checked;
+        open('embed', { focus: box });
+      },
+    });
+    box.checked = withSettings;
+    return el('div', { class: 'field share-settings' }, el('label', { for: boxId }, box, ' Include my display settings (lecture-hall mode, component order, angle unit, decimals)'));
+  };
+  async function open(kind, { focus = null } = {}) {
+    const texts = shareTexts(scene.id, link(), base, scene.title, { settings: kind === 'link' || withSettings });
     panel.replaceChildren(
       ...(kind === 'link'
         ? [field('Link to this state', texts.page, 'link')]
-        : [field('iframe (sandboxed: allow-scripts)', texts.iframe, 'iframe'), field('Custom element (one script, then the tag)', texts.element, 'element')]),
+        : [field('iframe (sandboxed: allow-scripts)', texts.iframe, 'iframe'), field('Custom element (one script, then the tag)', texts.element, 'element'), settingsBox()]),
       el('button', { type: 'button', class: 'share-close', onclick: close }, 'Close'),
     );
     panel.hidden = false;
@@ -58,9 +96,13 @@ export function shareBar({ scene, link, base }) {
     embedButton.setAttribute('aria-expanded', String(kind === 'embed'));
     const text = kind === 'link' ? texts.page : `${texts.iframe}\n\n${texts.element}`;
     const area = panel.querySelector('textarea');
-    area.focus();
-    area.select();
-    status.textContent = (await copy(text)) ? `Copied the ${kind === 'link' ? 'link' : 'embed code'} to the clipboard.` : 'Select the text below and copy it (Ctrl+C).';
+    if (focus) /** @type {HTMLElement} */ (panel.querySelector(`#${focus.id}`))?.focus();
+    else {
+      area.focus();
+      area.select();
+    }
+    const what = kind === 'link' ? 'link' : withSettings ? 'embed code, with your display settings,' : 'embed code';
+    status.textContent = (await copy(text)) ? `Copied the ${what} to the clipboard.` : 'Select the text below and copy it (Ctrl+C).';
   }
   function close() {
     panel.hidden = true;
