@@ -52,11 +52,22 @@ else
   $SUDO apt-get install -y -qq chromium chromium-driver
 fi
 
+# Firefox ESR for the browser tests that run in Firefox too (tests/e2e/firefox.mjs drives it
+# through WebDriver BiDi with puppeteer-core): Debian's package, like chromium above.
+if [ -x /usr/bin/firefox-esr ]; then
+  say "firefox-esr: present ($(/usr/bin/firefox-esr --version 2>/dev/null | head -n1))"
+else
+  say "installing Debian's firefox-esr"
+  if [ "$(id -u)" = 0 ]; then SUDO=""; else SUDO="sudo"; fi
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq firefox-esr
+fi
+
 if [ -d web/node_modules ] && [ web/node_modules/.package-lock.json -nt web/package-lock.json ] \
    && [ -x web/node_modules/.bin/wasm-opt ]; then
   say "web/ npm packages: present"
 else
-  say "installing web/ npm packages (vite, binaryen for wasm-opt, playwright-core)"
+  say "installing web/ npm packages (vite, binaryen for wasm-opt, playwright-core, puppeteer-core)"
   (cd web && if [ -f package-lock.json ]; then npm ci --no-audit --no-fund; else npm install --no-audit --no-fund; fi)
 fi
 say "done"
