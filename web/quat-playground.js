@@ -70,7 +70,8 @@ export class QuatPlayground extends HTMLElement {
       return;
     }
     if (name === 'compact') {
-      this.#applyCompact();
+      const messages = this.#applyCompact();
+      if (messages.length) this.#show(messages);
       return;
     }
     // Several attributes set in a row are applied together.

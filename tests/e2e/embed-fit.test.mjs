@@ -422,6 +422,9 @@ describe('compact=1', () => {
     assert.equal((await parts(p, '#c')).readouts, true, 'no attribute: the full layout');
     await p.evaluate(() => document.getElementById('c').setAttribute('compact', '1'));
     assert.equal((await parts(p, '#c')).readouts, false, 'compact="1" again');
+    await p.evaluate(() => document.getElementById('c').setAttribute('compact', 'yes'));
+    assert.equal(await p.evaluate(() => document.getElementById('c').shadowRoot.querySelector('.app-status').textContent), 'compact: "yes" is not 1 or 0; the full layout is shown.');
+    assert.equal((await parts(p, '#c')).readouts, true, 'a bad value: the full layout');
     assert.deepEqual(problems, []);
     await context.close();
   });
