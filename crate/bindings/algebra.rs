@@ -31,7 +31,7 @@ impl AlgebraScene {
     /// The state a preset gives from the current one, for `setState` (which refuses, by name, a
     /// pair whose products overflow): `"ij"` (p = i, q = j), `"ji"`, `"commute"` (q = p),
     /// `"worked-example"` ((1, 2, 3, 4) and (5, 6, 7, 8)), `"negate-q"` (q to -q), `"zero-q"`,
-    /// `"quarter-turns-x"` (p = q = 90 degrees about x), `"reset"`. Throws for another name.
+    /// `"unit-q"` (q = (1/2, 1/2, 1/2, 1/2), whose inverse is its conjugate), `"quarter-turns-x"` (p = q = 90 degrees about x), `"reset"`. Throws for another name.
     #[wasm_bindgen(js_name = presetState)]
     pub fn preset_state(&self, name: &str) -> Result<AlgebraStateJs, JsError> {
         let preset = Preset::parse(name).ok_or_else(|| {

@@ -134,6 +134,9 @@ pub enum Preset {
     NegateQ,
     /// `q = 0`: it has no inverse; everything else still works.
     ZeroQ,
+    /// A unit `q = (1/2, 1/2, 1/2, 1/2)` (120 degrees about `(1, 1, 1)`): `q^-1 = q* =
+    /// (1/2, -1/2, -1/2, -1/2)`; `p` stays.
+    UnitQ,
     /// `p = q` = 90 degrees about x: `pq = i`, the rotation by 180 degrees about x.
     QuarterTurnsAboutX,
     /// Back to the starting `p` and `q`.
@@ -142,19 +145,20 @@ pub enum Preset {
 
 impl Preset {
     /// Every preset, in the order of the buttons.
-    pub const ALL: [Preset; 8] = [
+    pub const ALL: [Preset; 9] = [
         Preset::IjIsK,
         Preset::JiIsMinusK,
         Preset::Commute,
         Preset::WorkedExample,
         Preset::NegateQ,
         Preset::ZeroQ,
+        Preset::UnitQ,
         Preset::QuarterTurnsAboutX,
         Preset::Reset,
     ];
 
     /// The name JavaScript passes: `"ij"`, `"ji"`, `"commute"`, `"worked-example"`,
-    /// `"negate-q"`, `"zero-q"`, `"quarter-turns-x"`, `"reset"`.
+    /// `"negate-q"`, `"zero-q"`, `"unit-q"`, `"quarter-turns-x"`, `"reset"`.
     pub fn name(self) -> &'static str {
         match self {
             Preset::IjIsK => "ij",
@@ -163,6 +167,7 @@ impl Preset {
             Preset::WorkedExample => "worked-example",
             Preset::NegateQ => "negate-q",
             Preset::ZeroQ => "zero-q",
+            Preset::UnitQ => "unit-q",
             Preset::QuarterTurnsAboutX => "quarter-turns-x",
             Preset::Reset => "reset",
         }
@@ -173,6 +178,10 @@ impl Preset {
         Preset::ALL.into_iter().find(|p| p.name() == name.trim())
     }
 }
+
+/// How far `|q|^2` may be from 1 for `q` to count as a unit quaternion (rounding of typed
+/// decimals such as `0.7071` is not enough: `|q|^2` must be 1 to about 12 digits).
+pub const UNIT_TOLERANCE: f64 = 1e-12;
 
 /// The starting left factor `p = (1, 1, 2, 0)`.
 pub const START_P: DQuat = quaternion(1.0, 1.0, 2.0, 0.0);
@@ -308,6 +317,7 @@ impl AlgebraScene {
             ),
             Preset::NegateQ => (self.p, quat::neg(self.q)),
             Preset::ZeroQ => (self.p, quaternion(0.0, 0.0, 0.0, 0.0)),
+            Preset::UnitQ => (self.p, quaternion(0.5, 0.5, 0.5, 0.5)),
             Preset::QuarterTurnsAboutX => (quarter_x, quarter_x),
             Preset::Reset => (START_P, START_Q),
         })
@@ -370,6 +380,12 @@ impl AlgebraScene {
     /// `|q|^2`.
     pub fn norm_squared(&self) -> f64 {
         quat::norm_squared(self.q)
+    }
+
+    /// Whether `q` is a unit quaternion, `|q|^2 = 1` within `UNIT_TOLERANCE`: then
+    /// `q^-1 = q*` (the lecture: "for unit quaternions whose norm is 1").
+    pub fn is_unit(&self) -> bool {
+        (self.norm_squared() - 1.0).abs() <= UNIT_TOLERANCE
     }
 
     /// `q^-1 = q* / |q|^2`. Errors: `q = 0` ([`MathError::ZeroQuaternion`]).
@@ -772,6 +788,8 @@ crate::record! {
         conjugate: [f64; 4] => "conjugate",
         norm: f64 => "norm",
         norm_squared: f64 => "normSquared",
+        /// Whether `|q| = 1` (within `UNIT_TOLERANCE`), so that `q^-1 = q*`.
+        unit: bool => "unit",
         /// `q^-1 = q* / |q|^2` and `q q^-1`: `null` for `q = 0`, with the reason in
         /// `inverseMessage`.
         inverse: Option<[f64; 4]> => "inverse",
@@ -897,6 +915,7 @@ impl crate::scenes::Scene for AlgebraScene {
             conjugate: components(self.conjugate()),
             norm: self.norm(),
             norm_squared: self.norm_squared(),
+            unit: self.is_unit(),
             inverse: inverse.as_ref().ok().map(|q| components(*q)),
             inverse_check: self.inverse_check().ok().map(components),
             inverse_message: inverse.err().map(|e| e.to_string()),

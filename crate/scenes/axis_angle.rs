@@ -639,6 +639,9 @@ crate::record! {
         point: [f64; 3] => "point",
         /// Its image `q p q^-1`.
         image: [f64; 3] => "image",
+        /// `c = cos(theta)` and `s = sin(theta)`, the letters of the axis-angle matrix.
+        cos_angle: f64 => "cosAngle",
+        sin_angle: f64 => "sinAngle",
         /// The lecture's axis-angle matrix `M(v, theta)`, 16 numbers row by row.
         axis_angle_matrix: [f64; 16] => "axisAngleMatrix",
         /// The quaternion rotation matrix `R_q`, 16 numbers row by row.
@@ -698,6 +701,8 @@ impl crate::scenes::Scene for AxisAngleScene {
             opposite: components(self.opposite()),
             point: self.point.to_array(),
             image: self.image().to_array(),
+            cos_angle: self.angle().cos(),
+            sin_angle: self.angle().sin(),
             axis_angle_matrix: to_row_major(self.axis_angle_matrix()),
             rotation_matrix: to_row_major(self.rotation_quaternion_matrix()),
             largest_difference: self.largest_difference(),

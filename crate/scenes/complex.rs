@@ -933,6 +933,15 @@ crate::record! {
         theta_sum: f64 => "thetaSum",
         /// `r1 r2 = |z1 z2|`.
         r1_r2: f64 => "r1r2",
+        /// The quotient in polar form, `z1 / z2 = (r1/r2)[cos(theta1 - theta2) + i sin(theta1 -
+        /// theta2)]`: `r1 / r2` (`null` when `z2 = 0`) and `theta1 - theta2`, not reduced (it can
+        /// differ from `arg(z1 / z2)` by `2 pi`), radians.
+        r1_over_r2: Option<f64> => "r1OverR2",
+        theta_difference: f64 => "thetaDifference",
+        /// `cos theta1 + i sin theta1`, the unit complex number of `z1`'s direction (`1` for
+        /// `z1 = 0`): the real scalar `r1` times it is `z1` (scalar multiplication,
+        /// `k(a + bi) = ka + kbi`).
+        unit1: [f64; 2] => "unit1",
         /// `i^2 = (0, 1)(0, 1)`.
         i_squared: [f64; 2] => "iSquared",
         /// `z1 z1*`, a real number, and `|z1|^2`.
@@ -1059,6 +1068,11 @@ impl crate::scenes::Scene for ComplexScene {
             polar_product: polar(v.polar_product),
             theta_sum: v.theta_sum,
             r1_r2: v.r1_r2,
+            r1_over_r2: (v.polar2.0 > 0.0)
+                .then(|| v.polar1.0 / v.polar2.0)
+                .filter(|r| r.is_finite()),
+            theta_difference: v.polar1.1 - v.polar2.1,
+            unit1: [v.polar1.1.cos(), v.polar1.1.sin()],
             i_squared: pair(v.i_squared),
             z1_z1_conjugate: pair(v.z1_z1_conjugate),
             abs1_squared: v.abs1_squared,

@@ -19,6 +19,9 @@
 /** The minus sign between terms of a sum in text (U+2212). */
 export const MINUS = '\u2212';
 
+/** The KaTeX colour name of a highlighted part of a formula (`f.tex.highlight`). */
+export const HIGHLIGHT = 'orange';
+
 /** Values with 0 < |v| < SMALL_ANGLE, in the shown unit, are written in scientific notation. */
 export const SMALL_ANGLE = 1e-3;
 
@@ -123,6 +126,19 @@ export function createFormat(settings, overrides = {}) {
     quaternion: (q, digits = defaultDigits()) => `(${ordered(q).map((c) => texFixed(c, digits)).join(',\\ ')})`,
     /** The chosen component order: "(w,\ x,\ y,\ z)" or "(x,\ y,\ z,\ w)". */
     orderLabel: () => `(${names().join(',\\ ')})`,
+    /**
+     * A quaternion [w, x, y, z] for an equation: the tuple in the chosen order, which names that
+     * order when it is not the lecture's (w, x, y, z), so the equation reads right either way:
+     * "(1,\ 0,\ 0,\ 0)" or "(0,\ 0,\ 0,\ 1)_{xyzw}".
+     */
+    labeledQuaternion: (q, digits = defaultDigits()) => `${tex.quaternion(q, digits)}${get().order === 'wxyz' ? '' : `_{${names().join('')}}`}`,
+    /**
+     * A part of a formula marked as highlighted (e.g. a matrix entry that just changed):
+     * `\textcolor{orange}{...}`, which KaTeX writes as `mathcolor="orange"`. The stylesheet gives
+     * it the highlight colour and an underline (`.formula [mathcolor='orange']` in web/style.css),
+     * so colour is not the only mark.
+     */
+    highlight: (t) => `\\textcolor{${HIGHLIGHT}}{${t}}`,
     /** A vector (any length) as a tuple: "(1.0000,\ -2.0000,\ 0.0000)". */
     vector: (v, digits = defaultDigits()) => `(${Array.from(v, (c) => texFixed(c, digits)).join(',\\ ')})`,
     /** "2.0000 + 1.0000i", "2.0000 - 1.0000i". */
@@ -154,6 +170,11 @@ export function createFormat(settings, overrides = {}) {
     quaternion: (q, digits = defaultDigits()) => `(${ordered(q).map((c) => fixed(c, digits)).join(', ')})`,
     /** The chosen component order: "(w, x, y, z)" or "(x, y, z, w)". */
     orderLabel: () => `(${names().join(', ')})`,
+    /**
+     * A quaternion [w, x, y, z] in the chosen order, which it names when that is not the
+     * lecture's (w, x, y, z): "(1.0000, 0.0000, 0.0000, 0.0000)" or "(0, 0, 0, 1) as (x, y, z, w)".
+     */
+    labeledQuaternion: (q, digits = defaultDigits()) => `(${ordered(q).map((c) => fixed(c, digits)).join(', ')})${get().order === 'wxyz' ? '' : ` as (${names().join(', ')})`}`,
     /** The component names in the chosen order: ['w', 'x', 'y', 'z'] or ['x', 'y', 'z', 'w']. */
     componentNames: names,
     /** [w, x, y, z] reordered to the chosen order (a new array). */
@@ -162,6 +183,8 @@ export function createFormat(settings, overrides = {}) {
     vector: (v, digits = defaultDigits()) => `(${Array.from(v, (c) => fixed(c, digits)).join(', ')})`,
     /** "2.0000 + 1.0000i", "2.0000 − 1.0000i" (U+2212). */
     complex: (re, im, digits = defaultDigits()) => `${fixed(re, digits)} ${signed(im, digits)}i`,
+    /** The chosen decimals (settings `digits`, 0 to 10). */
+    digits: defaultDigits,
     /** 0 decimals when every value is an integer, else `digits`. */
     digitsFor: (values, digits = defaultDigits()) => digitsFor(values, digits),
     /** The same formatter with some settings fixed: `f.with({ angleUnit: 'deg' }).angle(x)`. */

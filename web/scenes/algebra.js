@@ -38,6 +38,7 @@ export default defineScene({
     preset('worked-example', '(1, 2, 3, 4)(5, 6, 7, 8)'),
     preset('negate-q', 'q \u2192 \u2212q'),
     preset('zero-q', 'q = 0'),
+    preset('unit-q', 'unit q: q\u207b\u00b9 = q*'),
     preset('quarter-turns-x', '90\u00b0 about x, twice'),
   ],
   /** A bar chart: nothing to orbit. */
@@ -45,22 +46,30 @@ export default defineScene({
   setup: panels,
   readouts: [
     ['p', (r, f) => `${f.orderLabel()} = ${f.quaternion(r.p)}`],
-    ['q', (r, f) => f.quaternion(r.q)],
-    ['p + q', (r, f) => f.quaternion(r.sum)],
-    ['pq', (r, f) => f.quaternion(r.pq)],
-    ['qp', (r, f) => f.quaternion(r.qp)],
-    ['pq − qp', (r, f) => f.quaternion(r.commutator)],
-    ['q*', (r, f) => f.quaternion(r.conjugate)],
+    ['q', (r, f) => f.labeledQuaternion(r.q)],
+    ['p + q', (r, f) => f.labeledQuaternion(r.sum)],
+    ['pq', (r, f) => f.labeledQuaternion(r.pq)],
+    ['qp', (r, f) => f.labeledQuaternion(r.qp)],
+    ['pq − qp', (r, f) => f.labeledQuaternion(r.commutator)],
+    ['q*', (r, f) => f.labeledQuaternion(r.conjugate)],
     ['|q|', (r, f) => f.number(r.norm)],
-    ['q⁻¹', (r, f) => (r.inverse ? f.quaternion(r.inverse) : `none: ${r.inverseMessage}`)],
-    ['q q⁻¹', (r, f) => (r.inverseCheck ? f.quaternion(r.inverseCheck) : 'none (q = 0)')],
-    ['u u′', (r, f) => f.quaternion(r.pureProduct)],
-    ['s q', (r, f) => `${f.quaternion(r.scalarProduct)} = q s = ${f.quaternion(r.scalarProductReversed)}`],
+    ['q⁻¹', (r, f) => (r.inverse ? f.labeledQuaternion(r.inverse) : `none: ${r.inverseMessage}`)],
+    ['q q⁻¹', (r, f) => (r.inverseCheck ? f.labeledQuaternion(r.inverseCheck) : 'none (q = 0)')],
+    ['u u′', (r, f) => f.labeledQuaternion(r.pureProduct)],
+    ['s q', (r, f) => `${f.quaternion(r.scalarProduct)} = q s = ${f.labeledQuaternion(r.scalarProductReversed)}`],
   ],
-  /** The lecture's matrix form of the product, with the live entries: pq = P q. */
+  /**
+   * The lecture's matrix form of the product with the live entries, pq = P q. P, q and pq are in
+   * the lecture's order (w, x, y, z) whatever the component-order setting (P is defined in it):
+   * the rows are labelled, and the line says so.
+   */
   formula(r, f) {
     const d = f.digitsFor([...r.leftMatrix, ...r.q, ...r.pq], 2);
     const column = (v) => f.tex.matrix(v.map((c) => [c]), d);
-    return [`\\underset{P}{${f.tex.matrix(rowsOf(r.leftMatrix), d)}}\\underset{q}{${column(r.q)}} = \\underset{pq}{${column(r.pq)}}`];
+    const rows = '{\\scriptstyle\\begin{matrix} w \\\\ x \\\\ y \\\\ z \\end{matrix}}';
+    return [
+      `${rows}\\underset{P}{${f.tex.matrix(rowsOf(r.leftMatrix), d)}}\\underset{q}{${column(r.q)}} = \\underset{pq}{${column(r.pq)}}`,
+      '\\scriptstyle \\text{rows and columns in the lecture\'s order } (w,\\ x,\\ y,\\ z)',
+    ];
   },
 });

@@ -92,7 +92,7 @@ export function panels(kit) {
   const inversePanel = el('section', { class: 'alg-panel', 'aria-label': 'Conjugate, norm and inverse of q' }, el('h3', {}, 'Conjugate, norm and inverse of q'), inverseFormula, inverseNote);
 
   const realFormula = el('div', { class: 'alg-formula', role: 'group', 'aria-label': 'Real numbers and vectors as quaternions with the current numbers' });
-  const realRule = 's = (s, 0, 0, 0) and u = (0, x, y, z): here s is the real part of p, u and u′ are the vector parts of p and q.';
+  const realRule = "In the lecture's order (w, x, y, z): s = (s, 0, 0, 0) and u = (0, x, y, z); here s is the real part of p, u and u′ are the vector parts of p and q.";
   const realPanel = el('section', { class: 'alg-panel alg-wide', 'aria-label': 'Real numbers and vectors as quaternions' }, el('h3', {}, 'Real numbers and vectors as quaternions'), el('p', { class: 'alg-rule' }, realRule), realFormula);
   kit.ui.canvasBox.parentElement.append(el('div', { class: 'alg-panels' }, comparePanel, basisPanel, inversePanel, realPanel));
 
@@ -118,10 +118,12 @@ export function panels(kit) {
 
   function showInverse(r) {
     const dq = f.digitsFor([...r.conjugate, r.normSquared], 3);
-    const conj = f.tex.quaternion(r.conjugate, dq);
-    const lines = [`q^* = ${conj}`, `|q| = \\sqrt{q_0^2 + q_1^2 + q_2^2 + q_3^2} = ${f.tex.number(r.norm, f.digitsFor([r.norm], 3))}`, `q^{-1} = \\frac{q^*}{|q|^2} = \\frac{${conj}}{${f.tex.number(r.normSquared, dq)}}`];
-    if (r.inverse) lines.push(`q^{-1} = ${f.tex.quaternion(r.inverse, f.digitsFor(r.inverse, 3))}`, `q\\,q^{-1} = ${f.tex.quaternion(r.inverseCheck, f.digitsFor(r.inverseCheck, 3))} = 1`);
+    const conj = f.tex.labeledQuaternion(r.conjugate, dq);
+    const lines = [`q^* = (q_0, -q_1, -q_2, -q_3) = ${conj}`, `|q| = \\sqrt{q_0^2 + q_1^2 + q_2^2 + q_3^2} = ${f.tex.number(r.norm, f.digitsFor([r.norm], 3))}`, `q^{-1} = \\frac{q^*}{|q|^2} = \\frac{${conj}}{${f.tex.number(r.normSquared, dq)}}`];
+    if (r.inverse) lines.push(`q^{-1} = ${f.tex.labeledQuaternion(r.inverse, f.digitsFor(r.inverse, 3))}`, `q\\,q^{-1} = ${f.tex.labeledQuaternion(r.inverseCheck, f.digitsFor(r.inverseCheck, 3))} = [1, \\mathbf{0}] = 1`);
     else lines.push('\\text{has no value: } |q|^2 = 0');
+    // The lecture: "for unit quaternions whose norm is 1, q^-1 = q*" (the core says whether |q| = 1).
+    lines.push(r.unit ? `|q| = 1:\\ q^{-1} = q^* = ${conj}` : `q^{-1} = q^*\\ \\text{for a unit } q\\ (|q| = 1);\\ \\text{here } |q| \\ne 1`);
     renderFormula(inverseFormula, `\\begin{gathered} ${lines.join(' \\\\ ')} \\end{gathered}`);
     setText(inverseNote, r.inverseMessage ?? '');
     inverseNote.classList.toggle('alg-error', Boolean(r.inverseMessage));
@@ -130,8 +132,9 @@ export function panels(kit) {
   function showReal(r) {
     const d = f.digitsFor([...r.p, ...r.q, ...r.pureProduct, ...r.scalarProduct], 3);
     const [u, u2] = [f.tex.vector(r.p.slice(1), d), f.tex.vector(r.q.slice(1), d)];
-    const sq = `s\\,q = (${f.tex.number(r.p[0], d)}, 0, 0, 0)\\,q = ${f.tex.quaternion(r.scalarProduct, d)} = q\\,s`;
-    renderFormula(realFormula, `\\begin{gathered} u\\,u' = (0, ${u})\\,(0, ${u2}) = (-u \\cdot u',\\ u \\times u') \\\\ u\\,u' = ${f.tex.quaternion(r.pureProduct, d)} \\\\ ${sq} \\end{gathered}`);
+    // [s, v]: the lecture's pair of the real part and the vector part (no component order).
+    const sq = `s\\,q = ${f.tex.labeledQuaternion([r.p[0], 0, 0, 0], d)}\\,q = ${f.tex.labeledQuaternion(r.scalarProduct, d)} = q\\,s`;
+    renderFormula(realFormula, `\\begin{gathered} u\\,u' = [0, ${u}]\\,[0, ${u2}] = [-u \\cdot u',\\ u \\times u'] \\\\ u\\,u' = ${f.tex.labeledQuaternion(r.pureProduct, d)} \\\\ ${sq} \\end{gathered}`);
   }
 
   return {
@@ -146,7 +149,7 @@ export function panels(kit) {
         commutatorText,
         r.commute
           ? `pq = qp: v × v′ = ${cross}, so p and q commute (their vector parts are parallel, or one of them is 0).`
-          : `pq − qp = (0, 2 v × v′) with v × v′ = ${cross}: pq − qp = ${f.quaternion(r.commutator)}.`,
+          : `pq − qp = [0, 2 v × v′] with v × v′ = ${cross}: pq − qp = ${f.labeledQuaternion(r.commutator)}.`,
       );
       showBasis(r);
       showInverse(r);

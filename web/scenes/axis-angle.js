@@ -1,13 +1,12 @@
 // Axis-angle rotation: q = (cos θ/2, v sin θ/2) turns a cube with labelled body axes about the
 // axis v; a point p goes to its image q p q⁻¹ along an arc about the axis; the lecture's
-// axis-angle matrix and R_q are shown side by side (they are equal). The axis is set by
+// axis-angle matrix and R_q are shown in the formula, symbolic beside their numbers (they are
+// equal), the entries that just changed highlighted. The axis is set by
 // dragging on the sphere gizmo (bottom right of the canvas) or by typing; dragging elsewhere
 // orbits the camera. All the numbers come from the WASM core (AxisAngleScene).
 import { defineScene, param, control, ORBIT_PER_PIXEL } from '../lib/scene-kit.js';
-import { el, errorText, isFocused } from '../lib/dom.js';
+import { errorText, isFocused } from '../lib/dom.js';
 import { slider } from '../lib/fields.js';
-import { renderFormula } from '../lib/formula.js';
-import { rowsOf } from '../lib/format.js';
 
 const TAU = 2 * Math.PI;
 /** Any finite value is accepted by the link; the core refuses what it cannot use. */
@@ -54,31 +53,79 @@ function angleSlider(kit) {
   };
 }
 
-/** The two matrices side by side under the picture, the gizmo hover, and `gizmo()` for tests. */
+/**
+ * The lecture's two matrices, symbolic, entry by entry (row by row, 4×4). The signs inside an
+ * entry are set tight (`{-}`: no space around them), so the entries stay narrow.
+ */
+const tight = (entry) => entry.replace(/ ?([+-]) ?/g, '{$1}');
+const AXIS_ANGLE_ENTRIES = [
+  ['x^2(1-c) + c', 'xy(1-c) - zs', 'xz(1-c) + ys', '0'],
+  ['xy(1-c) + zs', 'y^2(1-c) + c', 'yz(1-c) - xs', '0'],
+  ['xz(1-c) - ys', 'yz(1-c) + xs', 'z^2(1-c) + c', '0'],
+  ['0', '0', '0', '1'],
+]
+  .flat()
+  .map(tight);
+const ROTATION_ENTRIES = [
+  ['1 - 2y^2 - 2z^2', '2xy - 2wz', '2xz + 2wy', '0'],
+  ['2xy + 2wz', '1 - 2x^2 - 2z^2', '2yz - 2wx', '0'],
+  ['2xz - 2wy', '2yz + 2wx', '1 - 2x^2 - 2y^2', '0'],
+  ['0', '0', '0', '1'],
+]
+  .flat()
+  .map(tight);
+/** Decimals of the matrices' entries (at most; fewer when the settings say so). */
+const MATRIX_DIGITS = 3;
+/** An entry counts as changed when it moved by more than this (rounding noise stays quiet). */
+const CHANGED = 1e-12;
+
+/**
+ * What each mounted scene (keyed by its formatter `f`, one per mount) last showed in each
+ * matrix, and which entries changed at the last change: a memory of the picture on screen, not
+ * of the state. An entry that just changed is highlighted in the symbolic matrix and in the
+ * numbers beside it; it stays highlighted until the next change of the numbers.
+ */
+const shown = new WeakMap();
+function changedEntries(f, name, values) {
+  const memo = shown.get(f) ?? {};
+  shown.set(f, memo);
+  const now = Array.from(values);
+  const before = memo[name];
+  if (!before) memo[name] = { values: now, changed: now.map(() => false) };
+  else if (now.some((v, i) => Math.abs(v - before.values[i]) > CHANGED)) memo[name] = { values: now, changed: now.map((v, i) => Math.abs(v - before.values[i]) > CHANGED) };
+  return memo[name].changed;
+}
+
+/**
+ * The lecture's 4×4 matrix `name`, each entry symbolic with its live number under it; the
+ * entries that changed with the last change are highlighted (the formula and its number). Rows
+ * and columns are x, y, z, w of the homogeneous point (x, y, z, 1), as in the lecture; the last
+ * row and column are the lecture's 0 0 0 1, with no number under them.
+ */
+function matrixTex(f, name, symbolic, values) {
+  const changed = changedEntries(f, name, values);
+  const digits = Math.min(MATRIX_DIGITS, f.digits());
+  const cell = (t, i) => {
+    const entry = i % 4 === 3 || i >= 12 ? t : `\\genfrac{}{}{0pt}{0}{${t}}{\\scriptstyle ${f.tex.number(values[i], digits)}}`;
+    return changed[i] ? f.tex.highlight(entry) : entry;
+  };
+  const cells = symbolic.map(cell);
+  return `\\small ${name} = \\begin{pmatrix} ${[0, 1, 2, 3].map((r) => cells.slice(4 * r, 4 * r + 4).join(' & ')).join(' \\\\ ')} \\end{pmatrix}`;
+}
+
+/** The gizmo hover, and `gizmo()` for tests. */
 function setup(kit) {
-  const { ui, scene, f } = kit;
+  const { ui, scene } = kit;
   const root = ui.canvasBox.closest('.scene-body')?.parentElement;
   root?.classList.add('aa-scene');
-  const matrixM = el('div', { class: 'aa-matrix', role: 'group', 'aria-label': 'The axis-angle matrix M(v, θ)' });
-  const matrixR = el('div', { class: 'aa-matrix', role: 'group', 'aria-label': 'The quaternion rotation matrix R_q' });
-  const matrixDiff = el('div', { class: 'aa-matrix-diff', role: 'group', 'aria-label': 'The largest difference between them' });
-  const matrices = el('div', { class: 'formula aa-matrices', role: 'group', 'aria-label': 'The axis-angle matrix and R_q side by side' }, matrixM, matrixR, matrixDiff);
-  ui.canvasBox.after(matrices);
   const hover = (e) => {
     const [x, y] = local(kit, e);
     ui.canvas.classList.toggle('aa-on-gizmo', scene.gizmoContains(x, y));
   };
   ui.canvas.addEventListener('pointermove', hover);
-  const captioned = (caption, values) => `\\begin{gathered} ${caption} \\\\ ${f.tex.matrix(rowsOf(values), 3, 'pmatrix')} \\end{gathered}`;
   return {
-    show(state, r) {
-      renderFormula(matrixM, captioned('\\text{axis-angle } M(\\mathbf{v}, \\theta)', r.axisAngleMatrix));
-      renderFormula(matrixR, captioned('R_q', r.rotationMatrix));
-      renderFormula(matrixDiff, `\\max \\left|M - R_q\\right| = ${f.tex.scientific(r.largestDifference)}`);
-    },
     destroy() {
       ui.canvas.removeEventListener('pointermove', hover);
-      matrices.remove();
       root?.classList.remove('aa-scene');
     },
     expose: {
@@ -136,22 +183,24 @@ export default defineScene({
     ['angle θ', (r, f) => (r.secondTurn ? `${f.angle(r.angle)} = ${f.angle(r.turnAngle)} + one full turn (second turn: q is negated)` : f.angle(r.angle))],
     ['axis v', (r, f) => f.vector(r.axis)],
     ['q', (r, f) => `${f.orderLabel()} = ${f.quaternion(r.q)}`],
-    ['−q = q(θ ± 2π)', (r, f) => `${f.quaternion(r.opposite)}, the same rotation`],
+    ['−q = q(θ ± 2π)', (r, f) => `${f.labeledQuaternion(r.opposite)}, the same rotation`],
     ['point p', (r, f) => f.vector(r.point)],
     ['image q p q⁻¹', (r, f) => f.vector(r.image)],
     ['max |M − R_q|', (r, f) => f.scientific(r.largestDifference)],
     ['axis, angle from q', (r, f) => `${f.vector(r.backAxis)}, ${f.angle(r.backAngle)}`],
   ],
-  /** q from the axis and the angle, with the numbers, and the image of p. */
+  /**
+   * The lecture's three formulas with the live numbers: q from the axis and the angle (and the
+   * image of p), the axis-angle matrix M(v, θ) with c = cos θ, s = sin θ, and R_q with the
+   * components of q; both matrices symbolic with their numbers, the entries that just changed
+   * highlighted (M = R_q: their largest difference is a readout).
+   */
   formula: (r, f) => [
-    [
-      '\\begin{gathered}',
-      'q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{v}\\sin\\tfrac{\\theta}{2}\\right)',
-      `\\\\ \\tfrac{\\theta}{2} = ${f.tex.angle(r.angle / 2)}`,
-      `\\\\ \\mathbf{v} = ${f.tex.vector(r.axis)}`,
-      `\\\\ q = ${f.tex.vector(r.q)}`,
-      `\\\\ q\\,p\\,q^{-1} = ${f.tex.vector(r.image)}`,
-      '\\end{gathered}',
-    ].join(' '),
+    `\\mathbf{v} = (x, y, z) = ${f.tex.vector(r.axis, f.digitsFor(r.axis, 3))},\\quad \\theta = ${f.tex.angle(r.angle)}`,
+    `c = \\cos\\theta = ${f.tex.number(r.cosAngle, 3)},\\quad s = \\sin\\theta = ${f.tex.number(r.sinAngle, 3)}`,
+    `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{v}\\sin\\tfrac{\\theta}{2}\\right) = ${f.tex.labeledQuaternion(r.q, f.digitsFor(r.q, 3))}`,
+    matrixTex(f, 'M', AXIS_ANGLE_ENTRIES, r.axisAngleMatrix),
+    matrixTex(f, 'R_q', ROTATION_ENTRIES, r.rotationMatrix),
+    `q\\,p\\,q^{-1} = R_q\\,p = ${f.tex.vector(r.image, 3)}`,
   ],
 });

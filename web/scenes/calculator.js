@@ -63,7 +63,9 @@ function stepElement(f, d, step) {
     const m = Math.min(d, 4);
     const rows = [0, 1, 2, 3].map((r) => left.slice(4 * r, 4 * r + 4));
     const formula = el('div', { class: 'calc-matrix', role: 'group', 'aria-label': 'The product as the matrix P of the left factor times the right factor' });
-    renderFormula(formula, `\\underset{P}{${f.tex.matrix(rows, m)}}\\underset{q}{${f.tex.matrix(right.map((v) => [v]), m)}} = \\underset{pq}{${f.tex.matrix(result.map((v) => [v]), m)}}`);
+    // P, q and pq in the lecture's order (w, x, y, z), whatever the setting: the rows say so.
+    const names = '{\\scriptstyle\\begin{matrix} w \\\\ x \\\\ y \\\\ z \\end{matrix}}';
+    renderFormula(formula, `${names}\\underset{P}{${f.tex.matrix(rows, m)}}\\underset{q}{${f.tex.matrix(right.map((v) => [v]), m)}} = \\underset{pq}{${f.tex.matrix(result.map((v) => [v]), m)}}\\quad {\\scriptstyle (w,\\ x,\\ y,\\ z)}`);
     box.append(formula);
   }
   return box;

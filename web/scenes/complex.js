@@ -6,7 +6,7 @@ import { el, errorText, isFocused } from '../lib/dom.js';
 import { numberField, button } from '../lib/fields.js';
 import { onDrag } from '../lib/canvas.js';
 import { renderFormula } from '../lib/formula.js';
-import { polar, anglesAdd, timesIText, operationsTex, polarTex } from './complex.parts.js';
+import { polar, anglesAdd, timesIText, NUMBER_SETS, unitTex, operationsTex, polarTex } from './complex.parts.js';
 
 /** The results that can be shown or hidden, in the lecture's order (names as in the state). */
 const RESULTS = [
@@ -83,8 +83,16 @@ function setup(kit) {
   ui.canvas.classList.add('complex-canvas');
   ui.canvasBox.after(ui.readout.closest('.readout-box'));
   // Focusable: a formula wider than the panel scrolls, and the keyboard must reach it.
-  const formulas = [operationsTex, polarTex].map((tex, i) => ({ tex, element: el('div', { class: 'complex-formula', tabindex: '0', role: 'group', 'aria-label': i ? 'The product in polar form' : 'The four operations' }) }));
-  ui.formula.append(...formulas.map((x) => x.element));
+  /** @type {[(r: any, f: any) => string, string][]} */
+  const blocks = [
+    [unitTex, 'The imaginary unit'],
+    [operationsTex, 'The four operations'],
+    [polarTex, 'Scalar multiplication, the product and the quotient in polar form'],
+  ];
+  const formulas = blocks.map(([tex, label]) => ({ tex, element: el('div', { class: 'complex-formula', tabindex: '0', role: 'group', 'aria-label': label }) }));
+  // The lecture's Number Sets: where the complex numbers sit.
+  const numberSets = el('p', { class: 'formula-note', dataset: { formula: 'number sets' } }, NUMBER_SETS);
+  ui.formula.append(numberSets, ...formulas.map((x) => x.element));
   const local = (e) => {
     const box = ui.canvas.getBoundingClientRect();
     return [e.clientX - box.left, e.clientY - box.top];

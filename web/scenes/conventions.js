@@ -22,7 +22,7 @@ function setup({ ui, settings, f }) {
     column: el('div', { class: 'conventions-formula' }),
     rowCaption: caption('Row vectors (the course library): v′ = v R_qᵀ, “we need to transpose this for our math library”'),
     row: el('div', { class: 'conventions-formula' }),
-    note: caption('The upper-left 3×3 blocks of the 4×4 matrices; their last row and column are 0 0 0 1.'),
+    note: caption('The upper-left 3×3 blocks of the 4×4 matrices, rows and columns in the order x, y, z; their last row and column are 0 0 0 1.'),
   };
   ui.formula.append(...Object.values(formulas));
   const handedness = el(

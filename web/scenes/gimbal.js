@@ -182,8 +182,8 @@ export default defineScene({
     ['quaternion turn', turnText],
     ['start (a, b, c)', (r, f) => triple(r.start, f)],
     ['end (a, b, c)', (r, f) => triple(r.end, f)],
-    ['Euler lerp at t', (r, f, s) => `t = ${f.number(s.t, 2)}: ${f.quaternion(r.eulerLerp)}`],
-    ['slerp at t', (r, f, s) => `t = ${f.number(s.t, 2)}: ${f.quaternion(r.slerp)}`],
+    ['Euler lerp at t', (r, f, s) => `t = ${f.number(s.t, 2)}: ${f.labeledQuaternion(r.eulerLerp)}`],
+    ['slerp at t', (r, f, s) => `t = ${f.number(s.t, 2)}: ${f.labeledQuaternion(r.slerp)}`],
     ['Euler vs slerp', (r, f) => `the two orientations differ by ${f.angle(r.gap)}`],
   ],
   /** The order's product with the live numbers: each ring's factor, q, and the lock test. */
@@ -191,8 +191,8 @@ export default defineScene({
     const name = (g) => `q_{${g.axis.toLowerCase()}}`;
     return [
       `q = ${r.rings.map((g) => `${name(g)}(${g.angle})`).join('\\,')}`,
-      ...r.rings.map((g) => `${name(g)}(${f.tex.angle(g.value)}) = ${f.tex.quaternion(g.factor)}`),
-      `q = ${f.tex.quaternion(r.q)}`,
+      ...r.rings.map((g) => `${name(g)}(${f.tex.angle(g.value)}) = ${f.tex.labeledQuaternion(g.factor)}`),
+      `q = ${f.tex.labeledQuaternion(r.q)}`,
       `\\text{lock test: } ${r.proper ? '\\sin' : '\\cos'} b = ${f.tex.number(r.lockTest)}${r.lock === 'locked' ? '\\;\\Rightarrow\\;\\text{gimbal lock}' : ''}`,
     ];
   },

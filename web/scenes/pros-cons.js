@@ -79,11 +79,10 @@ function formula(r, f) {
   const { q, norm, unit, axis, angle } = r.reading;
   const [, quat, mat3, mat4] = r.memory;
   const unitNorm = Math.abs(norm - 1) <= 1e-9;
-  const tuple = (v) => `(${Array.from(v, (c) => f.tex.number(c)).join(',\\ ')})`;
   return (
     '\\begin{gathered}' +
-    `${unitNorm ? 'q' : '\\frac{q}{|q|}'} = ${q[0] < 0 ? '-' : ''}\\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{v}\\sin\\tfrac{\\theta}{2}\\right) \\\\ = ${tuple(unit)}` +
-    ` \\\\ \\theta = ${f.tex.angle(angle)},\\quad \\mathbf{v} = ${tuple(axis)}` +
+    `${unitNorm ? 'q' : '\\frac{q}{|q|}'} = ${q[0] < 0 ? '-' : ''}\\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{v}\\sin\\tfrac{\\theta}{2}\\right) \\\\ = ${f.tex.labeledQuaternion(unit)}` +
+    ` \\\\ \\theta = ${f.tex.angle(angle)},\\quad \\mathbf{v} = ${f.tex.vector(axis)}` +
     `\\\\[0.5em] \\underset{q}{${quat.floats}} < \\underset{R_{3\\times3}}{${mat3.floats}} < \\underset{M_{4\\times4}}{${mat4.floats}}\\ \\text{floats} = ${quat.bytesF32} < ${mat3.bytesF32} < ${mat4.bytesF32}\\ \\text{bytes}` +
     '\\end{gathered}'
   );

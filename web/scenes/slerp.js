@@ -105,12 +105,21 @@ export default defineScene({
     ['nlerp speed', (r, f) => speed(r.speedNlerp, f)],
     ['lerp speed', (r, f) => speed(r.speedLerp, f)],
   ],
-  /** The lecture's sin form, Ω, the numbers, the result, the power form. */
+  /**
+   * The lecture's three formulas: lerp for points, v0 + t(v1 − v0), applied to q0 and q1 as
+   * points of 4D space (the raw lerp; its norm, below 1, is a readout); the sin form of slerp with Ω and the
+   * numbers; the power form q_i (q_i⁻¹ q_f)^t. Quaternion tuples name their order when it is not
+   * the lecture's (w, x, y, z).
+   */
   formula: (r, f) => [
+    '\\operatorname{Lerp}(v_0, v_1, t) = v_0 + t(v_1 - v_0)\\quad \\leftarrow \\text{(points)}',
+    `v_0 = q_0 = ${f.tex.labeledQuaternion(r.q0)}`,
+    `v_1 = q_1 = ${f.tex.labeledQuaternion(r.q1)}`,
+    `t = ${f.tex.number(r.t, 2)}:\\ \\operatorname{Lerp} = ${f.tex.labeledQuaternion(r.lerp)}`,
     '\\operatorname{Slerp}(p_0, p_1, t) = \\frac{\\sin (1-t)\\Omega}{\\sin\\Omega}\\,p_0 + \\frac{\\sin t\\Omega}{\\sin\\Omega}\\,p_1',
     `\\Omega = \\arccos(p_0 \\cdot p_1) = \\arccos(${f.tex.number(r.flipped ? -r.dot : r.dot)}) = ${f.tex.angle(r.omega)}`,
     `t = ${f.tex.number(r.t, 2)}:\\quad \\operatorname{Slerp} = ${f.tex.number(r.weights[0])}\\,p_0 + ${f.tex.number(r.weights[1])}\\,p_1`,
-    `= ${f.tex.quaternion(r.slerp)}`,
-    `q_i\\,(q_i^{-1} q_f)^t = ${f.tex.quaternion(r.slerpPower)}`,
+    `= ${f.tex.labeledQuaternion(r.slerp)}`,
+    `q_i\\,(q_i^{-1} q_f)^t = ${f.tex.labeledQuaternion(r.slerpPower)}`,
   ],
 });
