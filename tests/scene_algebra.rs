@@ -955,3 +955,21 @@ mod in_the_browser {
         scene.draw().map_err(|_| "draw").expect("still draws");
     }
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_unit_q_preset_has_its_conjugate_as_inverse() {
+    // q = (1/2, 1/2, 1/2, 1/2): |q|^2 = 4/4 = 1, so q^-1 = q* / 1 = q* = (1/2, -1/2, -1/2, -1/2)
+    // (the lecture: "for unit quaternions whose norm is 1, q^-1 = q*"). p stays.
+    let mut scene = AlgebraScene::default();
+    assert!(
+        !scene.is_unit(),
+        "the starting q = (2, 0, 1, 1) has |q|^2 = 6"
+    );
+    scene.apply(Preset::UnitQ).expect("a finite preset");
+    assert_eq!(scene.p(), START_P);
+    assert!(scene.is_unit());
+    let half = quaternion(0.5, -0.5, -0.5, -0.5);
+    assert_quat("q*", scene.conjugate(), half, 0.0);
+    assert_quat("q^-1", scene.inverse().expect("q is not 0"), half, 0.0);
+    assert_eq!(Preset::parse("unit-q"), Some(Preset::UnitQ));
+}

@@ -697,3 +697,20 @@ mod in_the_browser {
             .is_err());
     }
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn c_and_s_are_the_cosine_and_sine_of_the_matrix_angle() {
+    // theta = 90 degrees: c = cos theta = 0, s = sin theta = 1, the letters of the lecture's
+    // axis-angle matrix, whose entry xy(1 - c) - zs is then -1 about z.
+    let mut s = AxisAngleScene::default();
+    let refused = s.set_state(AxisAnglePatch {
+        axis: Some([0.0, 0.0, 1.0]),
+        angle: Some(FRAC_PI_2),
+        ..Default::default()
+    });
+    assert!(refused.is_empty());
+    let r = s.readouts();
+    assert_close("c", r.cos_angle, 0.0, 1e-16);
+    assert_close("s", r.sin_angle, 1.0, 0.0);
+    assert_close("M[0][1]", r.axis_angle_matrix[1], -1.0, 1e-16);
+}

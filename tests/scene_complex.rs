@@ -823,3 +823,41 @@ mod in_the_browser {
             .is_err());
     }
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_polar_quotient_and_the_unit_direction_follow_the_lecture() {
+    // z1 = 2 + i, z2 = -1 + i (the defaults). By hand: r1 = sqrt 5, r2 = sqrt 2, so
+    // r1 / r2 = sqrt(5/2); theta1 = atan(1/2), theta2 = 3 pi / 4, and the quotient's angle is
+    // theta1 - theta2; cos theta1 + i sin theta1 = (2 + i) / sqrt 5.
+    let s = ComplexScene::default();
+    let r = s.readouts();
+    let ratio = r.r1_over_r2.expect("z2 is not 0");
+    assert_close("r1 / r2", ratio, (5.0f64 / 2.0).sqrt(), 1e-15);
+    assert_close(
+        "theta1 - theta2",
+        r.theta_difference,
+        0.5f64.atan() - 0.75 * PI,
+        1e-15,
+    );
+    let sqrt5 = 5.0f64.sqrt();
+    assert_all_close("unit z1", &r.unit1, &[2.0 / sqrt5, 1.0 / sqrt5], 1e-15);
+    // (r1/r2)[cos(theta1 - theta2) + i sin(theta1 - theta2)] is z1 / z2 = -1/2 - 3/2 i.
+    let (c, sn) = (r.theta_difference.cos(), r.theta_difference.sin());
+    assert_all_close(
+        "polar quotient",
+        &[ratio * c, ratio * sn],
+        &[-0.5, -1.5],
+        1e-15,
+    );
+
+    // z2 = 0: the quotient has no polar form either.
+    let mut s = ComplexScene::default();
+    apply(
+        &mut s,
+        ComplexPatch {
+            z2: Some([0.0, 0.0]),
+            ..Default::default()
+        },
+    );
+    assert_eq!(s.readouts().r1_over_r2, None);
+}

@@ -168,3 +168,30 @@ export const quat = (q) => {
     q.free();
   }
 };
+
+/** The TeX of every formula in the scene (`data-tex` of each typeset element), in page order. */
+export const formulaTexts = (page) => page.locator('#scene-root [data-tex]').evaluateAll((elements) => elements.map((e) => e.dataset.tex));
+
+/** The one formula whose TeX matches `pattern` (a RegExp); fails if none or several do. */
+export async function formulaMatching(page, pattern) {
+  const all = (await formulaTexts(page)).filter((t) => pattern.test(t));
+  assert.equal(all.length, 1, `expected one formula matching ${pattern}, got ${all.length}:\n  ${all.join('\n  ')}`);
+  return all[0];
+}
+
+/**
+ * The cells of the first `\begin{pmatrix} ... \end{pmatrix}` in `tex`, row by row, each
+ * `{ tex, highlighted }`: `highlighted` when the cell is wrapped in `\textcolor{orange}{...}`
+ * (web/lib/format.js, `f.tex.highlight`), `tex` without that wrapper.
+ */
+export function matrixCells(tex) {
+  const body = tex.match(/\\begin\{pmatrix\}(.*?)\\end\{pmatrix\}/s)?.[1];
+  assert.ok(body !== undefined, `no pmatrix in ${tex}`);
+  return body.split('\\\\').flatMap((row) =>
+    row.split('&').map((cell) => {
+      const c = cell.trim();
+      const m = c.match(/^\\textcolor\{orange\}\{(.*)\}$/s);
+      return { tex: m ? m[1] : c, highlighted: Boolean(m) };
+    }),
+  );
+}

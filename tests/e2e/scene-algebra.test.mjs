@@ -6,7 +6,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 
-import { assertNoProblems, canvasStats, changed, openPage, readout, screenshot, sleep, startSuite, tuple, typeInto } from './harness.mjs';
+import { assertNoProblems, canvasStats, changed, formulaTexts, openPage, readout, screenshot, sleep, startSuite, tuple, typeInto } from './harness.mjs';
 
 const pkgUrl = new URL('../../web/pkg/quaternion_playground.js', import.meta.url);
 const wasmUrl = new URL('../../web/pkg/quaternion_playground_bg.wasm', import.meta.url);
@@ -198,6 +198,54 @@ describe('quaternion algebra', () => {
       await screenshot(page, 'algebra-lecture-xyzw');
       await page.evaluate(() => localStorage.clear());
       await assertNoProblems(page, problems, 'settings');
+    } finally {
+      await context.close();
+    }
+  });
+});
+
+describe('the lecture formulas and the component order', () => {
+  test('the unit-q preset: |q| = 1, so q⁻¹ = q* = (1/2, −1/2, −1/2, −1/2)', async () => {
+    const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#algebra`);
+    try {
+      const inverseTex = async () => (await formulaTexts(page)).find((t) => t.startsWith('\\begin{gathered} q^* ='));
+      // The default q = (2, 0, 1, 1): |q|^2 = 6, not a unit quaternion.
+      assert.match(await inverseTex(), /q\^\{-1\} = q\^\*\\ \\text\{for a unit \} q\\ \(\|q\| = 1\);\\ \\text\{here \} \|q\| \\ne 1/);
+      await page.click('[data-preset="unit-q"]');
+      // By hand: q = (1/2, 1/2, 1/2, 1/2), |q|^2 = 4/4 = 1, q* = (1/2, -1/2, -1/2, -1/2) and
+      // q^-1 = q* / 1 = q*.
+      assert.equal(await readout(page, 'q'), tuple([0.5, 0.5, 0.5, 0.5]));
+      assert.equal(await readout(page, '|q|'), '1.0000');
+      assert.equal(await readout(page, 'q⁻¹'), tuple([0.5, -0.5, -0.5, -0.5]));
+      assert.equal(await readout(page, 'q*'), tuple([0.5, -0.5, -0.5, -0.5]));
+      assert.match(await inverseTex(), /\|q\| = 1:\\ q\^\{-1\} = q\^\* = \(0\.500,\\ -0\.500,\\ -0\.500,\\ -0\.500\) \\end\{gathered\}$/);
+      await assertNoProblems(page, problems, 'unit q');
+    } finally {
+      await context.close();
+    }
+  });
+
+  test('with the order (x, y, z, w) every quaternion tuple in an equation names its order, and the matrix P says its own', async () => {
+    const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#algebra?order=xyzw`);
+    try {
+      const texts = await formulaTexts(page);
+      // A 4-tuple of numbers, e.g. "(0,\ 0,\ 0,\ 1)", and what follows it.
+      const tuples = texts.flatMap((t) => [...t.matchAll(/\((-?[\d.]+,\\ ){3}-?[\d.]+\)(_\{[a-z]+\})?/g)].map((m) => m[0]));
+      assert.ok(tuples.length >= 6, `the algebra formulas show quaternions: ${tuples.join(' ')}`);
+      for (const t of tuples) assert.ok(t.endsWith('_{xyzw}'), `${t} does not say its order (x, y, z, w)`);
+      const all = texts.join('\n');
+      // p = (1, 1, 2, 0), q = (2, 0, 1, 1). By hand: q q^-1 = 1 = (w = 1, 0, 0, 0), which in the
+      // order x, y, z, w is (0, 0, 0, 1), and s = p.w = 1 is (0, 0, 0, 1) too.
+      assert.match(all, /q\\,q\^\{-1\} = \(0,\\ 0,\\ 0,\\ 1\)_\{xyzw\} = \[1, \\mathbf\{0\}\] = 1/);
+      assert.match(all, /s\\,q = \(0,\\ 0,\\ 0,\\ 1\)_\{xyzw\}\\,q = \(0,\\ 1,\\ 1,\\ 2\)_\{xyzw\} = q\\,s/);
+      // u u' = [0, u][0, u'] with u = (1, 2, 0), u' = (0, 1, 1): -u.u' = -2, u x u' = (2, -1, 1).
+      assert.match(all, /u\\,u' = \(2,\\ -1,\\ 1,\\ -2\)_\{xyzw\}/);
+      // The matrix P is the lecture's, rows and columns w, x, y, z, and the line says so.
+      assert.match(all, /\\begin\{matrix\} w \\\\ x \\\\ y \\\\ z \\end\{matrix\}\}\\underset\{P\}/);
+      assert.ok(texts.includes("\\scriptstyle \\text{rows and columns in the lecture's order } (w,\\ x,\\ y,\\ z)"), 'the order of P is stated');
+      // Readouts name the order too.
+      assert.equal(await readout(page, 'q q⁻¹'), '(0.0000, 0.0000, 0.0000, 1.0000) as (x, y, z, w)');
+      await assertNoProblems(page, problems, 'xyzw');
     } finally {
       await context.close();
     }

@@ -11,7 +11,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 
-import { assertNoProblems, canvasStats, changed, openPage, readout, screenshot, sleep, startSuite, tuple, typeInto } from './harness.mjs';
+import { assertNoProblems, canvasStats, changed, formulaMatching, matrixCells, openPage, readout, screenshot, sleep, startSuite, tuple, typeInto } from './harness.mjs';
 
 /** The colours of crate/scene.rs: body axes x, y, z and the rotation axis. */
 const COLORS = { red: [230, 57, 70], green: [42, 157, 80], blue: [40, 110, 230], yellow: [245, 190, 40] };
@@ -247,6 +247,8 @@ describe('axis-angle scene', () => {
       // axis at the camera: (sin yaw cos pitch, sin pitch, cos yaw cos pitch), derived in
       // tests/scene_axis_angle.rs.
       await page.click('[data-action="reset"]');
+      // Reaching Reset may have scrolled the page: the picture back in view first.
+      await page.evaluate(() => window.scrollTo(0, 0));
       const reset = await canvasStats(page);
       await page.mouse.click(box.x + cx, box.y + cy);
       const [yaw, pitch] = [0.6, 0.45];
@@ -355,6 +357,71 @@ describe('axis-angle scene', () => {
       await screenshot(page, 'axis-angle-lecture');
       await page.click('#lecture-toggle');
       await assertNoProblems(page, problems, 'reduced motion and screenshots');
+    } finally {
+      await context.close();
+    }
+  });
+});
+
+describe('the lecture formulas on the slide', () => {
+  test('axis (0, 0, 1), 90°: c = 0, s = 1, the symbolic M and R_q with their entries, the ones that changed highlighted', async () => {
+    const { context, page, problems } = await openPage(suite.browser, `${url}?axis=0,0,1&angle=0&play=0`, { reducedMotion: 'reduce' });
+    try {
+      const m0 = matrixCells(await formulaMatching(page, /^\\small M = /));
+      assert.deepEqual(m0.filter((c) => c.highlighted), [], 'nothing is highlighted before a change');
+      await typeInto(page, 'angle', Math.PI / 2);
+      // By hand, theta = 90 degrees: c = cos theta = 0, s = sin theta = 1.
+      const cs = await formulaMatching(page, /^c = \\cos\\theta/);
+      assert.match(cs, /c = \\cos\\theta = 0\.000,.*s = \\sin\\theta = 1\.000/, cs);
+      // The axis-angle matrix with (x, y, z) = (0, 0, 1), c = 0, s = 1:
+      // x^2(1-c)+c = 0, xy(1-c)-zs = -1, xz(1-c)+ys = 0; xy(1-c)+zs = 1, y^2(1-c)+c = 0,
+      // yz(1-c)-xs = 0; xz(1-c)-ys = 0, yz(1-c)+xs = 0, z^2(1-c)+c = 1. From theta = 0 (the
+      // identity) only the four entries of the x-y block changed.
+      const expectM = [
+        ['x^2(1{-}c){+}c', '0.000', true], ['xy(1{-}c){-}zs', '-1.000', true], ['xz(1{-}c){+}ys', '0.000', false],
+        ['xy(1{-}c){+}zs', '1.000', true], ['y^2(1{-}c){+}c', '0.000', true], ['yz(1{-}c){-}xs', '0.000', false],
+        ['xz(1{-}c){-}ys', '0.000', false], ['yz(1{-}c){+}xs', '0.000', false], ['z^2(1{-}c){+}c', '1.000', false],
+      ];
+      // R_q with q = (cos 45°, 0, 0, sin 45°), w = z = 0.7071: 1-2y^2-2z^2 = 0, 2xy-2wz = -1,
+      // 2xz+2wy = 0; 2xy+2wz = 1, 1-2x^2-2z^2 = 0, 2yz-2wx = 0; 2xz-2wy = 0, 2yz+2wx = 0,
+      // 1-2x^2-2y^2 = 1: the same four entries changed.
+      const expectR = [
+        ['1{-}2y^2{-}2z^2', '0.000', true], ['2xy{-}2wz', '-1.000', true], ['2xz{+}2wy', '0.000', false],
+        ['2xy{+}2wz', '1.000', true], ['1{-}2x^2{-}2z^2', '0.000', true], ['2yz{-}2wx', '0.000', false],
+        ['2xz{-}2wy', '0.000', false], ['2yz{+}2wx', '0.000', false], ['1{-}2x^2{-}2y^2', '1.000', false],
+      ];
+      for (const [name, pattern, expected] of [['M', /^\\small M = /, expectM], ['R_q', /^\\small R_q = /, expectR]]) {
+        const cells = matrixCells(await formulaMatching(page, pattern));
+        assert.equal(cells.length, 16, `${name} is the lecture's 4x4 matrix`);
+        const block = [0, 1, 2, 4, 5, 6, 8, 9, 10].map((i) => cells[i]);
+        block.forEach((cell, k) => {
+          const [symbolic, number, highlighted] = expected[k];
+          assert.equal(cell.tex, `\\genfrac{}{}{0pt}{0}{${symbolic}}{\\scriptstyle ${number}}`, `${name} entry ${k}: the lecture's ${symbolic} over its number ${number}`);
+          assert.equal(cell.highlighted, highlighted, `${name} entry ${k} (${symbolic}) ${highlighted ? 'changed' : 'did not change'} from 0° to 90°`);
+        });
+        assert.deepEqual([3, 7, 11, 12, 13, 14, 15].map((i) => cells[i].tex), ['0', '0', '0', '0', '0', '0', '1'], `${name}: the last row and column are 0 0 0 1`);
+      }
+      // Nothing changes: the highlight stays on the entries of the last change.
+      await typeInto(page, 'angle', Math.PI / 2);
+      assert.equal(matrixCells(await formulaMatching(page, /^\\small M = /)).filter((c) => c.highlighted).length, 4, 'the same value keeps the highlight');
+      // The highlight is typeset as mathcolor, which the stylesheet underlines (not colour only).
+      const border = await page.locator('.formula [mathcolor="orange"]').first().evaluate((e) => getComputedStyle(e).borderBottomStyle);
+      assert.equal(border, 'solid', 'a highlighted entry is underlined');
+      await assertNoProblems(page, problems, 'the matrices');
+    } finally {
+      await context.close();
+    }
+  });
+
+  test('with (x, y, z, w) and degrees, q reads in the order it names', async () => {
+    const { context, page, problems } = await openPage(suite.browser, `${url}?axis=0,0,1&angle=1.5707963267948966&play=0&order=xyzw&unit=deg`, { reducedMotion: 'reduce' });
+    try {
+      // q = (cos 45°, 0, 0, sin 45°) in the lecture's order: (0, 0, 0.707, 0.707) as x, y, z, w.
+      const q = await formulaMatching(page, /^q = \\left\(\\cos/);
+      assert.match(q, /= \(0\.000,\\ 0\.000,\\ 0\.707,\\ 0\.707\)_\{xyzw\}$/, q);
+      assert.match(await formulaMatching(page, /^\\mathbf\{v\} = /), /\\theta = 90\.00\^\\circ/);
+      assert.match(await readout(page, '−q = q(θ ± 2π)'), /^\(0\.0000, 0\.0000, -0\.7071, -0\.7071\) as \(x, y, z, w\), the same rotation$/);
+      await assertNoProblems(page, problems, 'xyzw and degrees');
     } finally {
       await context.close();
     }

@@ -40,6 +40,9 @@ function coreResults(a, b, c, d) {
   }
 }
 
+/** The formula block of the four operations. */
+const OPERATIONS = '.complex-formula[aria-label="The four operations"]';
+const POLAR = '.complex-formula[aria-label^="Scalar multiplication"]';
 const fieldMessage = (page, name) => page.locator(`.field:has([data-field="${name}"]) .field-message`).textContent();
 
 /** The canvas, its CSS box, and the screen point of the plane point re + im i at `extent`. */
@@ -69,9 +72,9 @@ describe('complex numbers', () => {
       assert.match(await readout(page, 'i²'), /= \(-1\.0000, 0\.0000\) = -1\.0000$/);
       // |z1| |z2| = sqrt 5 sqrt 2 = sqrt 10 = 3.1623 = |-3 + i|.
       assert.match(await readout(page, 'lengths multiply'), /= 3\.1623 = \|z1 z2\| = 3\.1623$/);
-      const tex = await page.locator('.complex-formula').first().getAttribute('data-tex');
+      const tex = await page.locator(OPERATIONS).getAttribute('data-tex');
       assert.match(tex, /\(ac - bd\) \+ \(ad \+ bc\)i/, 'the lecture formula');
-      assert.match(tex, /= -3\.0000 \+ 1\.0000i/, 'with the numbers substituted (the readouts\' digits)');
+      assert.match(tex, /= \(-2 - 1\) \+ \(2 - 1\)i = -3 \+ 1i/, 'with the numbers substituted (whole numbers without decimals)');
       assert.equal(await page.locator('.scene-canvas').getAttribute('aria-label').then((l) => l.includes('complex plane')), true);
       await assertNoProblems(page, problems, '#complex');
     } finally {
@@ -128,7 +131,7 @@ describe('complex numbers', () => {
       assert.equal(await readout(page, 'z1 - z2'), fc(2, 1));
       assert.equal(await readout(page, 'z1 z2'), fc(0, 0));
       assert.match(await readout(page, 'polar z2'), /θ2 undefined/);
-      assert.match(await page.locator('.complex-formula').first().getAttribute('data-tex'), /undefined/);
+      assert.match(await page.locator(OPERATIONS).getAttribute('data-tex'), /undefined/);
       const after = await canvasStats(page);
       assert.ok((await changed(page, before, after)) > 0.005, 'the picture changed');
       await assertNoProblems(page, problems, 'bad input');
@@ -212,6 +215,49 @@ describe('complex numbers', () => {
       await page.evaluate(() => window.__qp.host.update([['unit', 'rad']]));
       await screenshot(page, 'complex');
       await assertNoProblems(page, problems, 'presets');
+    } finally {
+      await context.close();
+    }
+  });
+});
+
+describe('the lecture formulas on the slide', () => {
+  test('the Number Sets, i² = −1, scalar multiplication and the polar quotient with z1 = 2 + i, z2 = −1 + i', async () => {
+    const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#complex`);
+    try {
+      assert.equal(await page.locator('[data-formula="number sets"]').textContent(), 'ℕ ⊂ ℤ ⊂ ℚ ⊂ ℝ ⊂ ℂ, then the quaternions ℍ');
+      // i^2 = (0, 1)(0, 1) = (0 - 1, 0 + 0) = (-1, 0) = -1.
+      const unit = await page.locator('.complex-formula[aria-label="The imaginary unit"]').getAttribute('data-tex');
+      assert.match(unit, /i\^2 = \(0, 1\)\(0, 1\) = \(-1,\\ 0\) = -1$/, unit);
+      const polar = await page.locator(POLAR).getAttribute('data-tex');
+      // By hand: r1 = |2 + i| = sqrt 5 = 2.236, theta1 = atan(1/2) = 0.4636 rad, so
+      // cos theta1 + i sin theta1 = (2 + i)/sqrt 5 = 0.894 + 0.447i, and r1 times it is z1.
+      assert.match(polar, /k\(a \+ bi\) = ka \+ kbi/, 'the lecture\'s scalar multiplication');
+      assert.match(polar, /= 2\.236 \\cdot \(0\.894 \+ 0\.447i\) = 2 \+ 1i/, polar);
+      // The quotient in polar form: r1/r2 = sqrt 5 / sqrt 2 = 1.581; theta2 = 3 pi/4 = 2.3562,
+      // theta1 - theta2 = 0.4636 - 2.3562 = -1.8925 rad; z1/z2 = -1/2 - 3/2 i.
+      assert.match(polar, /\\tfrac\{r_1\}\{r_2\} \[\\cos\(\\theta_1 - \\theta_2\) \+ i\\sin\(\\theta_1 - \\theta_2\)\]/, 'the lecture\'s polar quotient');
+      assert.match(polar, /r_1 \/ r_2 = 2\.236 \/ 1\.414 = 1\.581/, polar);
+      assert.match(polar, /\\theta_1 - \\theta_2 = -1\.893\\ \\text\{rad\}/, polar);
+      assert.match(polar, /z_1 \/ z_2 = -0\.500 - 1\.500i/, polar);
+      // The product: r1 r2 = sqrt 10 = 3.162, theta1 + theta2 = 2.8198 rad, z1 z2 = -3 + i.
+      assert.match(polar, /r_1 r_2 = 2\.236 \\cdot 1\.414 = 3\.162/, polar);
+      assert.match(polar, /\\theta_1 \+ \\theta_2 = 2\.820\\ \\text\{rad\}:\\ z_1 z_2 = -3 \+ 1i/, polar);
+      await assertNoProblems(page, problems, 'the formulas');
+    } finally {
+      await context.close();
+    }
+  });
+
+  test('in degrees the polar angles read in degrees; with z2 = 0 the polar quotient is undefined', async () => {
+    const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#complex?unit=deg`);
+    try {
+      // theta1 - theta2 = 26.565° - 135° = -108.435°.
+      assert.match(await page.locator(POLAR).getAttribute('data-tex'), /\\theta_1 - \\theta_2 = -108\.43\^\\circ/);
+      await typeInto(page, 'z2-re', 0);
+      await typeInto(page, 'z2-im', 0);
+      assert.match(await page.locator(POLAR).getAttribute('data-tex'), /r_2 = 0:\\ \\text\{undefined\}/);
+      await assertNoProblems(page, problems, 'degrees, z2 = 0');
     } finally {
       await context.close();
     }

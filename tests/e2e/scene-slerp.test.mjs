@@ -7,7 +7,7 @@ import { after, before, describe, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 
-import { assertNoProblems, canvasStats, changed, f4, openPage, readout, screenshot, sleep, startSuite, tuple, typeInto } from './harness.mjs';
+import { assertNoProblems, canvasStats, changed, f4, formulaMatching, openPage, readout, screenshot, sleep, startSuite, tuple, typeInto } from './harness.mjs';
 
 let suite;
 let core;
@@ -168,6 +168,8 @@ describe('the interpolation scene', () => {
   test('dragging orbits the camera, or turns the end orientation and updates its fields', async () => {
     const { context, page, problems } = await open();
     try {
+      // The Play button may have scrolled the page: the picture back in view first.
+      await page.evaluate(() => window.scrollTo(0, 0));
       const box = await page.locator('.scene-canvas').boundingBox();
       const drag = async (dx, dy) => {
         await page.mouse.move(box.x + box.width / 2, box.y + box.height / 3);
@@ -213,6 +215,34 @@ describe('the interpolation scene', () => {
       await assertNoProblems(page, problems, 'degrees');
     } finally {
       await context.close();
+    }
+  });
+});
+
+describe('the lecture formulas on the slide', () => {
+  test('lerp for points, v0 + t(v1 − v0), with q0 and q1 as the points, in the order it names', async () => {
+    for (const order of ['wxyz', 'xyzw']) {
+      const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#slerp?play=0&t=0.5&order=${order}`, { reducedMotion: 'reduce' });
+      try {
+        assert.match(await formulaMatching(page, /^\\operatorname\{Lerp\}\(v_0/), /= v_0 \+ t\(v_1 - v_0\)/, 'the lecture\'s lerp for points');
+        // By hand, the defaults: q0 = 30° about z = (cos 15°, 0, 0, sin 15°); q1 = 150° about
+        // (1, 1, 0)/sqrt 2 = (cos 75°, sin 75°/sqrt 2, sin 75°/sqrt 2, 0). Lerp at t = 1/2 is the
+        // midpoint (q0 + q1)/2.
+        const d = Math.PI / 180;
+        const q0 = [Math.cos(15 * d), 0, 0, Math.sin(15 * d)];
+        const q1 = [Math.cos(75 * d), Math.sin(75 * d) / Math.SQRT2, Math.sin(75 * d) / Math.SQRT2, 0];
+        const mid = q0.map((c, i) => (c + q1[i]) / 2);
+        const tex = (q) => {
+          const [w, x, y, z] = q.map((c) => f4(c));
+          return order === 'xyzw' ? `(${[x, y, z, w].join(',\\ ')})_{xyzw}` : `(${[w, x, y, z].join(',\\ ')})`;
+        };
+        assert.equal(await formulaMatching(page, /^v_0 = q_0/), `v_0 = q_0 = ${tex(q0)}`);
+        assert.equal(await formulaMatching(page, /^v_1 = q_1/), `v_1 = q_1 = ${tex(q1)}`);
+        assert.equal(await formulaMatching(page, /Lerp\} = /), `t = 0.50:\\ \\operatorname{Lerp} = ${tex(mid)}`);
+        await assertNoProblems(page, problems, `lerp, ${order}`);
+      } finally {
+        await context.close();
+      }
     }
   });
 });

@@ -357,3 +357,19 @@ test('texNumber, texSigned and texMatrix keep 3 decimals by default and are the 
   assert.equal(formula.texSigned, texSigned);
   assert.equal(formula.texMatrix, texMatrix);
 });
+
+test('labeledQuaternion names the order of a tuple when it is not the lecture\'s (w, x, y, z)', () => {
+  // The identity 1 = (1, 0, 0, 0): w = 1 comes last in the order x, y, z, w.
+  const one = [1, 0, 0, 0];
+  assert.equal(formatOf({ order: 'wxyz', digits: 0 }).tex.labeledQuaternion(one), '(1,\\ 0,\\ 0,\\ 0)');
+  assert.equal(formatOf({ order: 'xyzw', digits: 0 }).tex.labeledQuaternion(one), '(0,\\ 0,\\ 0,\\ 1)_{xyzw}');
+  assert.equal(formatOf({ order: 'xyzw' }).tex.labeledQuaternion([0.5, 1, 2, 3], 1), '(1.0,\\ 2.0,\\ 3.0,\\ 0.5)_{xyzw}');
+  assert.equal(formatOf({ order: 'wxyz' }).labeledQuaternion(one), '(1.0000, 0.0000, 0.0000, 0.0000)');
+  assert.equal(formatOf({ order: 'xyzw', digits: 1 }).labeledQuaternion(one), '(0.0, 0.0, 0.0, 1.0) as (x, y, z, w)');
+});
+
+test('tex.highlight wraps a part in the highlight colour the stylesheet marks; digits() is the chosen decimals', () => {
+  assert.equal(RAD.tex.highlight('x^2'), `\\textcolor{${format.HIGHLIGHT}}{x^2}`);
+  assert.equal(format.HIGHLIGHT, 'orange');
+  assert.equal(formatOf({ digits: 7 }).digits(), 7);
+});
