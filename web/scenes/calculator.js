@@ -146,8 +146,9 @@ function setup(kit) {
       if (source.value !== state.source) source.value = state.source;
       for (const name of ['p', 'q']) if (!isFocused(factors[name].input)) factors[name].input.value = state[name];
       digits.value = state.decimals;
-      setText(out.p, f.vector(readouts.p, d));
-      setText(out.q, f.vector(readouts.q, d));
+      // p and q come as [w, x, y, z]: listed in the chosen order, which they name if not the lecture's.
+      setText(out.p, f.labeledQuaternion(readouts.p, d));
+      setText(out.q, f.labeledQuaternion(readouts.q, d));
       const key = JSON.stringify([state.source, readouts.p, readouts.q, d, state.decimals, f.orderLabel()]);
       if (shown?.key === key) return;
       try {
