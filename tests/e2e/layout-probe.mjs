@@ -1,5 +1,48 @@
 // What the layout suite measures, as functions that run in the page (page.evaluate), so that the
-// same measurements serve Chromium (playwright-core) and Firefox (puppeteer-core).
+// same measurements serve Chromium (playwright-core) and Firefox (puppeteer-core); and the
+// claims checked on those measurements, shared by layout.test.mjs and layout-firefox.test.mjs.
+import assert from 'node:assert/strict';
+
+/** Half a pixel: boxes are compared in CSS px, rounded by the layout to device pixels. */
+export const PX = 0.5;
+const inside = (box, m) => box.left >= -PX && box.top >= -PX && box.right <= m.viewport.width + PX && box.bottom <= m.viewport.height + PX;
+const describeBox = (b) => `[${b.left.toFixed(0)}, ${b.top.toFixed(0)}]–[${b.right.toFixed(0)}, ${b.bottom.toFixed(0)}]`;
+
+/** No text is drawn over other text, and the page does not scroll sideways. */
+export function assertNoOverlapOrSideScroll(m, where) {
+  assert.deepEqual(m.overlaps, [], `${where}: text drawn over text`);
+  assert.ok(m.scroll.width <= m.viewport.width + PX, `${where}: the page scrolls sideways (${m.scroll.width} px wide in a ${m.viewport.width} px viewport)`);
+}
+
+/**
+ * What a lecture-hall slide misses (an empty list when it is right): the picture and every
+ * formula wholly in the viewport at the top of the page, the formulas beside the picture and
+ * not wider than their boxes, the picture at least 45 % of the width.
+ */
+export function slideMisses(m, where) {
+  const misses = [];
+  if (!inside(m.picture, m)) misses.push(`${where}: the picture ${describeBox(m.picture)} is not wholly in the ${m.viewport.width}×${m.viewport.height} viewport`);
+  if (m.picture.width < 0.45 * m.viewport.width) misses.push(`${where}: the picture is only ${m.picture.width.toFixed(0)} px wide`);
+  for (const f of m.formulas) {
+    if (!inside(f, m)) misses.push(`${where}: a formula ${describeBox(f)} is not wholly in the viewport`);
+    if (f.overflow) misses.push(`${where}: a formula is wider than its box`);
+    if (f.left < m.picture.right - PX) misses.push(`${where}: a formula is not beside the picture (left ${f.left.toFixed(0)} < picture right ${m.picture.right.toFixed(0)})`);
+  }
+  return misses;
+}
+
+/** A phone's scene header: title and intro the full width, the share buttons below the title. */
+export function assertStackedHeader(m, where) {
+  const { box, title, intro, share } = m.header;
+  assert.ok(title.width >= 0.8 * box.width, `${where}: the title is ${title.width.toFixed(0)} px of the header's ${box.width.toFixed(0)}`);
+  if (intro) assert.ok(intro.width >= 0.8 * box.width, `${where}: the intro is ${intro.width.toFixed(0)} px of the header's ${box.width.toFixed(0)}`);
+  if (share) assert.ok(share.top >= title.bottom - PX, `${where}: the share buttons (top ${share.top.toFixed(0)}) are not below the title (bottom ${title.bottom.toFixed(0)})`);
+}
+
+/** The picture starts on the first screen. */
+export function assertPictureOnFirstScreen(m, where) {
+  assert.ok(m.picture.top < m.viewport.height, `${where}: the picture starts at ${m.picture.top.toFixed(0)} px, below the first screen (${m.viewport.height} px)`);
+}
 
 /**
  * The boxes of a mounted scene, in CSS px of the viewport: the viewport, the page's scroll size,

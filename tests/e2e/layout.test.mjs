@@ -12,7 +12,7 @@ import path from 'node:path';
 
 import { openPage, startSuite, sleep } from './harness.mjs';
 import { repoDir } from './server.mjs';
-import { measureScene, edgePixels } from './layout-probe.mjs';
+import { measureScene, edgePixels, assertNoOverlapOrSideScroll, slideMisses, assertStackedHeader, assertPictureOnFirstScreen } from './layout-probe.mjs';
 
 export const LAYOUT_DIR = path.join(repoDir, 'test-results', 'layout');
 export const PHONES = [
@@ -24,8 +24,6 @@ export const PROJECTORS = [
   ['1366x768', { width: 1366, height: 768 }],
   ['1920x1080', { width: 1920, height: 1080 }],
 ];
-/** Half a pixel: boxes are compared in CSS px, rounded by the layout to device pixels. */
-const PX = 0.5;
 
 let suite;
 let scenes;
@@ -59,14 +57,6 @@ async function show(page, id, extra = '') {
   await sleep(250); // the formulas' fit follows their typesetting
 }
 
-function assertNoOverlapOrSideScroll(m, where) {
-  assert.deepEqual(m.overlaps, [], `${where}: text drawn over text`);
-  assert.ok(m.scroll.width <= m.viewport.width + PX, `${where}: the page scrolls sideways (${m.scroll.width} px wide in a ${m.viewport.width} px viewport)`);
-}
-
-const inside = (box, m) => box.left >= -PX && box.top >= -PX && box.right <= m.viewport.width + PX && box.bottom <= m.viewport.height + PX;
-const describeBox = (b) => `[${b.left.toFixed(0)}, ${b.top.toFixed(0)}]–[${b.right.toFixed(0)}, ${b.bottom.toFixed(0)}]`;
-
 describe('the layout at every size', () => {
   for (const [size, viewport] of PROJECTORS) {
     test(`lecture-hall mode at ${size}: every scene's picture and formulas are on the first screen, side by side, with no overlap or sideways scroll`, async () => {
@@ -79,15 +69,9 @@ describe('the layout at every size', () => {
           await page.screenshot({ path: path.join(LAYOUT_DIR, `${id}-lecture-${size}.png`) });
           const where = `${id}, lecture-hall mode at ${size}`;
           assertNoOverlapOrSideScroll(m, where);
-          const fits = inside(m.picture, m) && m.formulas.every((f) => inside(f, m) && !f.overflow);
-          report.push({ scene: id, mode: 'lecture', size, pageHeight: m.scroll.height, pictureAndFormulaFit: fits, picture: m.picture, formulas: m.formulas });
-          if (!inside(m.picture, m)) misses.push(`${where}: the picture ${describeBox(m.picture)} is not wholly in the ${m.viewport.width}×${m.viewport.height} viewport`);
-          if (m.picture.width < 0.45 * m.viewport.width) misses.push(`${where}: the picture is only ${m.picture.width.toFixed(0)} px wide`);
-          for (const f of m.formulas) {
-            if (!inside(f, m)) misses.push(`${where}: a formula ${describeBox(f)} is not wholly in the viewport`);
-            if (f.overflow) misses.push(`${where}: a formula is wider than its box`);
-            if (f.left < m.picture.right - PX) misses.push(`${where}: a formula is not beside the picture (left ${f.left.toFixed(0)} < picture right ${m.picture.right.toFixed(0)})`);
-          }
+          const missed = slideMisses(m, where);
+          report.push({ scene: id, mode: 'lecture', size, pageHeight: m.scroll.height, pictureAndFormulaFit: missed.length === 0, picture: m.picture, formulas: m.formulas });
+          misses.push(...missed);
           assert.ok(m.formulas.length > 0 || id === 'benchmark' || id === 'calculator', `${where}: no formula on the slide`);
         }
         assert.deepEqual(misses, []);
@@ -123,13 +107,8 @@ describe('the layout at every size', () => {
           const where = `${id} on a phone at ${size}`;
           report.push({ scene: id, mode: 'phone', size, pageHeight: m.scroll.height, pictureTop: m.picture.top });
           assertNoOverlapOrSideScroll(m, where);
-          assert.ok(m.picture.top < m.viewport.height, `${where}: the picture starts at ${m.picture.top.toFixed(0)} px, below the first screen (${m.viewport.height} px)`);
-          if (viewport.width < 600) {
-            const { box, title, intro, share } = m.header;
-            assert.ok(title.width >= 0.8 * box.width, `${where}: the title is ${title.width.toFixed(0)} px of the header's ${box.width.toFixed(0)}`);
-            if (intro) assert.ok(intro.width >= 0.8 * box.width, `${where}: the intro is ${intro.width.toFixed(0)} px of the header's ${box.width.toFixed(0)}`);
-            if (share) assert.ok(share.top >= title.bottom - PX, `${where}: the share buttons (top ${share.top.toFixed(0)}) are not below the title (bottom ${title.bottom.toFixed(0)})`);
-          }
+          assertPictureOnFirstScreen(m, where);
+          if (viewport.width < 600) assertStackedHeader(m, where);
         }
       } finally {
         await context.close();

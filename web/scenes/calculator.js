@@ -63,7 +63,9 @@ function stepElement(f, d, step) {
     const m = Math.min(d, 4);
     const rows = [0, 1, 2, 3].map((r) => left.slice(4 * r, 4 * r + 4));
     const formula = el('div', { class: 'calc-matrix', role: 'group', 'aria-label': 'The product as the matrix P of the left factor times the right factor' });
-    renderFormula(formula, `\\underset{P}{${f.tex.matrix(rows, m)}}\\underset{q}{${f.tex.matrix(right.map((v) => [v]), m)}} = \\underset{pq}{${f.tex.matrix(result.map((v) => [v]), m)}}`);
+    // P, q and pq in the lecture's order (w, x, y, z), whatever the setting: the rows say so.
+    const names = '{\\scriptstyle\\begin{matrix} w \\\\ x \\\\ y \\\\ z \\end{matrix}}';
+    renderFormula(formula, `${names}\\underset{P}{${f.tex.matrix(rows, m)}}\\underset{q}{${f.tex.matrix(right.map((v) => [v]), m)}} = \\underset{pq}{${f.tex.matrix(result.map((v) => [v]), m)}}\\quad {\\scriptstyle (w,\\ x,\\ y,\\ z)}`);
     box.append(formula);
   }
   return box;
@@ -144,8 +146,9 @@ function setup(kit) {
       if (source.value !== state.source) source.value = state.source;
       for (const name of ['p', 'q']) if (!isFocused(factors[name].input)) factors[name].input.value = state[name];
       digits.value = state.decimals;
-      setText(out.p, f.vector(readouts.p, d));
-      setText(out.q, f.vector(readouts.q, d));
+      // p and q come as [w, x, y, z]: listed in the chosen order, which they name if not the lecture's.
+      setText(out.p, f.labeledQuaternion(readouts.p, d));
+      setText(out.q, f.labeledQuaternion(readouts.q, d));
       const key = JSON.stringify([state.source, readouts.p, readouts.q, d, state.decimals, f.orderLabel()]);
       if (shown?.key === key) return;
       try {
