@@ -39,9 +39,11 @@ after(async () => {
 async function show(page, id, extra = '') {
   await page.evaluate((hash) => {
     location.hash = hash;
-  }, `${id}?v=1&play=0${extra}`);
+  }, `${id}?v=1${extra}`);
   await page.waitForFunction((id) => window.__qp?.scene === id && document.querySelector('.scene-canvas'), {}, id);
   await page.evaluate(async () => {
+    const i = window.__qp.instance;
+    if (i?.hasPlay && i.getState().play) i.togglePlay();
     window.scrollTo(0, 0);
     await document.fonts.ready;
     await new Promise((resolve) => setTimeout(resolve, 300));
@@ -87,9 +89,9 @@ describe('the layout in Firefox', { skip: unavailable ?? false }, () => {
       const playing = () => page.evaluate(() => window.__qp.instance.getState().play);
       assert.equal(await playing(), false);
       await page.focus('.scene-title');
-      await page.keyboard.press('Space');
+      await page.keyboard.press(' ');
       assert.equal(await playing(), true, 'Space did not start Play');
-      await page.keyboard.press('Space');
+      await page.keyboard.press(' ');
       assert.equal(await playing(), false, 'Space did not pause');
     } finally {
       await close();

@@ -92,9 +92,23 @@ export function fitFormulas(boxes, { slide = false, min = 0.5 } = {}) {
       scales.forEach((s, i) => (scales[i] = Math.min(s, fit)));
     }
   }
-  shown.forEach((box, i) => {
-    const scale = Math.max(min, scales[i]);
-    if (scale < 1) box.style.setProperty('--formula-scale', scale.toFixed(3));
-    box.toggleAttribute('data-overflow', overflowWidth(box) > 1);
-  });
+  const apply = () =>
+    shown.forEach((box, i) => {
+      scales[i] = Math.max(min, scales[i]);
+      if (scales[i] < 1) box.style.setProperty('--formula-scale', scales[i].toFixed(3));
+      else box.style.removeProperty('--formula-scale');
+    });
+  apply();
+  // Text that does not scale (a note, the margins between blocks) can still leave the formulas
+  // too tall: shrink them a little more, twice at most.
+  for (let round = 0; slide && shown.length && round < 2; round++) {
+    const top = shown[0].getBoundingClientRect().top;
+    const bottom = Math.max(...shown.map((box) => box.getBoundingClientRect().bottom));
+    const room = window.innerHeight - 8 - top;
+    if (bottom - top <= room || scales.every((s) => s <= min)) break;
+    const shrink = (0.98 * room) / (bottom - top);
+    scales.forEach((s, i) => (scales[i] = s * shrink));
+    apply();
+  }
+  for (const box of shown) box.toggleAttribute('data-overflow', overflowWidth(box) > 1);
 }
