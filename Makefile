@@ -17,12 +17,15 @@ PORT ?= 5173
 setup:
 	@bash scripts/setup.sh
 
-# The WASM package the page and the JS tests import: web/pkg (release build, wasm-opt -Os).
+# The WASM package the JS tests import, the whole JS API: web/pkg (release build, wasm-opt -Os);
+# then one light module per scene for the pages: web/pkg-scenes/<id> (scripts/build-scenes.sh).
 pkg: setup
 	@echo "build: wasm-pack build --target web --out-dir web/pkg --release"
 	@wasm-pack --quiet build --target web --out-dir web/pkg --release
 	@printf 'build: web/pkg/quaternion_playground_bg.wasm is %s bytes, %s gzipped\n' \
 		"$$(wc -c < web/pkg/quaternion_playground_bg.wasm)" "$$(gzip -9c web/pkg/quaternion_playground_bg.wasm | wc -c)"
+	@echo "build: one module per scene (scripts/build-scenes.sh): web/pkg-scenes/<id>"
+	@bash scripts/build-scenes.sh
 
 # The static build: dist/ (the app, embed.html, course.html, quat-playground.js, hashed assets).
 build: pkg
@@ -70,4 +73,4 @@ bench: pkg
 
 clean:
 	cargo clean
-	rm -rf web/pkg web/dist dist
+	rm -rf web/pkg web/pkg-scenes web/dist dist

@@ -2,8 +2,8 @@
 // order, mounts the one named in the address (index.html#slerp, or with its state,
 // index.html#slerp?v=1&t=0.3&...: see lib/state.js), keeps the address in step with the
 // scene's state, and steps through the scenes like slides (PageUp/PageDown, or the arrow keys
-// outside a control).
-import init, * as core from './pkg/quaternion_playground.js';
+// outside a control). Each scene's WebAssembly module is fetched when the scene is first shown.
+import { loadSceneCore, sceneCore, sceneMemoryBytes } from './lib/scene-modules.js';
 import { el, errorText } from './lib/dom.js';
 import { quote, describeParams } from './lib/state.js';
 import { createSettings } from './lib/settings.js';
@@ -33,7 +33,23 @@ function parseHash() {
   return { id, query: at < 0 ? null : hash.slice(at + 1) };
 }
 
-function mount(scene, query) {
+let wanted = null; // the scene asked for last (its module may still be loading)
+
+/** Starts the scene's WebAssembly module (once), then shows the scene, unless another was asked for meanwhile. */
+async function mount(scene, query) {
+  wanted = scene;
+  try {
+    await loadSceneCore(scene.id);
+  } catch (err) {
+    if (wanted !== scene) return;
+    root.replaceChildren(el('p', { class: 'message has-message', role: 'alert' }, `This scene could not start: ${errorText(err)}`));
+    console.error(err);
+    return;
+  }
+  if (wanted === scene) show(scene, query);
+}
+
+function show(scene, query) {
   if (current?.scene === scene) {
     // The same scene with another state (a pasted link, Back): show it.
     if (query !== null && current.host && query !== current.host.link()) current.host.load(new URLSearchParams(query));
@@ -55,7 +71,7 @@ function mount(scene, query) {
   root.dataset.scene = scene.id;
   try {
     const host = hostScene(root, scene, {
-      core,
+      core: sceneCore(scene.id),
       settings,
       share: { base: new URL('.', location.href).href },
       onChange: (link) => history.replaceState(null, '', `#${scene.id}?${link}`),
@@ -74,11 +90,10 @@ function route() {
   const scene = SCENES.find((s) => s.id === id) ?? null;
   if (scene) {
     status.textContent = '';
-    mount(scene, query);
-  } else {
-    if (id) status.textContent = `There is no scene ${quote(id)}; showing the first one.`;
-    mount(SCENES[0], null);
+    return mount(scene, query);
   }
+  if (id) status.textContent = `There is no scene ${quote(id)}; showing the first one.`;
+  return mount(SCENES[0], null);
 }
 
 function step(delta) {
@@ -86,8 +101,8 @@ function step(delta) {
   const next = SCENES[Math.min(SCENES.length - 1, Math.max(0, index + delta))];
   if (next && next !== current?.scene) {
     location.hash = next.id;
-    route(); // at once, not on the later hashchange event (which then finds the scene mounted)
-    /** @type {HTMLElement | null} */ (root.querySelector('.scene-title'))?.focus({ preventScroll: true });
+    // At once, not on the later hashchange event (which then finds the scene mounted).
+    route().then(() => /** @type {HTMLElement | null} */ (root.querySelector('.scene-title'))?.focus({ preventScroll: true }));
   }
 }
 
@@ -114,7 +129,6 @@ function applyLecture(s) {
 }
 
 async function main() {
-  const wasm = await init();
   nav.replaceChildren(
     el(
       'ol',
@@ -126,7 +140,7 @@ async function main() {
   settings.subscribe(applyLecture);
   applyLecture(settings.get());
   window.addEventListener('hashchange', route);
-  route();
+  await route();
   // For the end-to-end tests: which scene is mounted, and how much memory the WASM core uses.
   window.__qp = {
     scenes: SCENES.map((s) => s.id),
@@ -139,7 +153,7 @@ async function main() {
     get host() {
       return current?.host ?? null;
     },
-    memoryBytes: () => wasm.memory.buffer.byteLength,
+    memoryBytes: () => sceneMemoryBytes(current?.scene.id),
     /** The link parameters of scene `id`, as plain data. */
     describe: (id) => describeParams(SCENES.find((s) => s.id === id)),
     /** The core's defaults of a scene (its class's `defaults()`), as the kit reads them. */

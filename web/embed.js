@@ -11,7 +11,7 @@
 //   { type: 'quat-playground:state', id, scene, state, link, messages }
 // and posts { type: 'quat-playground:ready', scene } to them when it has started. Every other
 // message is ignored.
-import init, * as core from './pkg/quaternion_playground.js';
+import { loadSceneCore } from './lib/scene-modules.js';
 import { errorText } from './lib/dom.js';
 import { createSettings } from './lib/settings.js';
 import { hostScene } from './lib/host.js';
@@ -25,7 +25,6 @@ const root = document.getElementById('scene-root');
 const status = document.getElementById('app-status');
 
 async function main() {
-  await init();
   const params = new URLSearchParams(location.search);
   const messages = [];
   const id = params.get('scene');
@@ -34,6 +33,8 @@ async function main() {
     messages.push(id === null ? 'no scene was named (scene=...); showing the first one' : `there is no scene ${quote(id)}; showing the first one`);
     scene = SCENES[0];
   }
+  // Only this scene's WebAssembly module (lib/scene-modules.js).
+  const core = await loadSceneCore(scene.id);
   const { origins, messages: originMessages } = parseOrigins(params.get('origins'));
   messages.push(...originMessages);
   // Each embed has its own settings, not saved (a link says everything).

@@ -7,8 +7,8 @@
 // The attributes are the link parameters of the scene (lib/state.js); changing one at run time
 // changes that part of the scene. Several elements on a page are independent: each has its own
 // shadow root, canvas, scene object in the WASM core and settings; they share only the loaded
-// WASM module. Scripts may also use `element.state` (read) and `element.setState({ t: 0.5 })`.
-import init, * as core from './pkg/quaternion_playground.js';
+// WASM module of their scene. Scripts may also use `element.state` (read) and `element.setState({ t: 0.5 })`.
+import { loadSceneCore } from './lib/scene-modules.js';
 import { el, errorText } from './lib/dom.js';
 import { createSettings } from './lib/settings.js';
 import { hostScene, attributePairs } from './lib/host.js';
@@ -20,9 +20,6 @@ import { formulasTypeset } from './lib/formula.js';
 const STYLE_URL = new URL('./style.css', import.meta.url).href;
 const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
 
-let ready = null;
-/** The WASM core, loaded once for every element of the page. */
-const loadCore = () => (ready ??= init().then(() => core));
 
 /** Every attribute name an element reacts to: the scene and every scene's parameters. */
 const OBSERVED = [...new Set(['scene', 'v', ...Object.keys(SETTING_PARAMS), ...SCENES.flatMap((s) => s.paramNames ?? Object.keys(s.params))])];
@@ -102,15 +99,6 @@ export class QuatPlayground extends HTMLElement {
   async #mount() {
     const generation = ++this.#generation;
     this.#unmount();
-    let coreModule;
-    try {
-      coreModule = await loadCore();
-    } catch (err) {
-      this.#show([`The WebAssembly core could not start: ${errorText(err)}`]);
-      console.error(err);
-      return;
-    }
-    if (generation !== this.#generation || !this.isConnected) return;
     const id = this.getAttribute('scene');
     const messages = [];
     let scene = SCENES.find((s) => s.id === id);
@@ -118,6 +106,16 @@ export class QuatPlayground extends HTMLElement {
       messages.push(id === null ? 'no scene was named (scene="..."); showing the first one' : `there is no scene ${quote(id)}; showing the first one`);
       scene = SCENES[0];
     }
+    // The scene's own WebAssembly module, started once for every element of that scene.
+    let coreModule;
+    try {
+      coreModule = await loadSceneCore(scene.id);
+    } catch (err) {
+      this.#show([`The WebAssembly core could not start: ${errorText(err)}`]);
+      console.error(err);
+      return;
+    }
+    if (generation !== this.#generation || !this.isConnected) return;
     this.#scene = scene;
     this.#root.dataset.scene = scene.id;
     try {

@@ -1,30 +1,61 @@
 // Vite serves web/ in development (`npx vite`) and bundles it into ../dist (`make build`).
-// The WebAssembly core comes from ./pkg (wasm-pack --target web); its loader finds the .wasm
-// with `new URL('quaternion_playground_bg.wasm', import.meta.url)`, which Vite copies as an asset.
+// The WebAssembly comes from ./pkg-scenes/<id> (one module per scene, wasm-pack --target web;
+// the bench page: ./pkg); each loader finds its .wasm with `new URL('<id>_bg.wasm',
+// import.meta.url)`, which Vite copies as a hashed asset.
 import { defineConfig } from 'vite';
 import { VitePWA } from 'vite-plugin-pwa';
 import { fileURLToPath } from 'node:url';
+import fs from 'node:fs';
+import path from 'node:path';
 
 const here = (file) => fileURLToPath(new URL(file, import.meta.url));
 
+/** The scene ids in the lecture's order, as lib/scene-modules.js lists their modules. */
+const SCENE_IDS = [...fs.readFileSync(here('./lib/scene-modules.js'), 'utf8').matchAll(/^\s+'?([a-z-]+)'?: \(\) => import\('\.\.\/pkg-scenes\//gm)].map((m) => m[1]);
+
 /**
- * Starts the .wasm download with the page: a `<link rel="preload" as="fetch"
- * type="application/wasm" crossorigin>` for the hashed .wasm, right after the CSP in each built
- * page. Without it the fetch starts only once the scripts have arrived and run init(). The
- * loader's own fetch (wasm-bindgen's init(): `fetch(new URL(...wasm, import.meta.url))`, CORS
- * mode, same-origin credentials) matches the preload's URL, mode and credentials, so Chromium
- * hands it the preloaded response: one request, compiled while it streams in.
+ * Starts the .wasm download with the page. Each scene has a module of its own
+ * (lib/scene-modules.js: `assets/<id>_bg-HASH.wasm`), and a page preloads only the one of the
+ * scene it shows:
+ * - index.html and embed.html name the scene in their address, known only at run time: a tiny
+ *   classic script (lib/wasm-preload.js, emitted as a hashed asset; no inline script, so the
+ *   CSP holds) is put right after the CSP, `async`, with the scene-to-file table in its
+ *   data-wasm attribute; it adds the `<link rel="preload" as="fetch" type="application/wasm"
+ *   crossorigin>` for the scene in the address (the first scene if it names none it knows).
+ * - A page with `<quat-playground scene="...">` elements (course.html) gets a static preload
+ *   link for each scene named there.
+ * - A .wasm that is no scene's (the bench page's web/pkg) is preloaded statically, as before.
+ * The loader's own fetch (wasm-bindgen's init(): `fetch(new URL(...wasm, import.meta.url))`,
+ * CORS mode, same-origin credentials) matches the preload's URL, mode and credentials, so
+ * Chromium hands it the preloaded response: one request, compiled while it streams in.
  */
 function preloadWasm() {
+  let script = null;
   return {
     name: 'qp-preload-wasm',
     apply: 'build',
+    buildStart() {
+      script = this.emitFile({ type: 'asset', name: 'wasm-preload.js', source: fs.readFileSync(here('./lib/wasm-preload.js'), 'utf8') });
+    },
     transformIndexHtml: {
       order: 'post',
       handler(html, ctx) {
         const wasm = Object.values(ctx.bundle ?? {}).filter((file) => file.type === 'asset' && file.fileName.endsWith('.wasm'));
         if (!wasm.length) return html;
-        const links = wasm.map((file) => `<link rel="preload" href="./${file.fileName}" as="fetch" type="application/wasm" crossorigin />`).join('\n    ');
+        const sceneOf = (file) => SCENE_IDS.find((id) => file.fileName.startsWith(`assets/${id}_bg-`)) ?? null;
+        const scenes = new Map(SCENE_IDS.map((id) => [id, wasm.find((file) => sceneOf(file) === id)]).filter(([, file]) => file));
+        const link = (file) => `<link rel="preload" href="./${file.fileName}" as="fetch" type="application/wasm" crossorigin />`;
+        const tags = wasm.filter((file) => !sceneOf(file)).map(link);
+        const page = path.basename(ctx.filename);
+        if (scenes.size && (page === 'index.html' || page === 'embed.html')) {
+          const table = [...scenes].map(([id, file]) => `${id}=./${file.fileName}`).join(' ');
+          tags.push(`<script async src="./${this.getFileName(script)}" data-from="${page === 'embed.html' ? 'query' : 'hash'}" data-wasm="${table}"></script>`);
+        } else {
+          const named = [...html.matchAll(/<quat-playground\b[^>]*\bscene="([a-z-]+)"/g)].map((m) => m[1]);
+          for (const id of new Set(named)) if (scenes.has(id)) tags.push(link(scenes.get(id)));
+        }
+        if (!tags.length) return html;
+        const links = tags.join('\n    ');
         const csp = html.match(/<meta\s+http-equiv="Content-Security-Policy"[^>]*>/);
         if (!csp) return html.replace('</head>', `    ${links}\n  </head>`);
         const at = csp.index + csp[0].length;

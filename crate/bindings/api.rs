@@ -1,37 +1,20 @@
 //! The algebra of the lecture for JavaScript: `Complex`, `Quaternion`, `Matrix4` and the
-//! interpolation functions, plus the small conversions every scene class shares.
+//! interpolation functions (the `api` feature; the calculator's page alone needs only
+//! `new Quaternion` and `toAxisAngle`).
+#![cfg_attr(not(feature = "api"), allow(dead_code, unused_imports))]
 
 use glam::{DMat4, DQuat, DVec3};
 use js_sys::Array;
 use wasm_bindgen::prelude::*;
 
+use super::{array, finite_all, js, vector};
 use crate::complex;
-use crate::error::{finite, MathError};
+use crate::error::finite;
 use crate::euler::{self, EulerOrder};
 use crate::interpolation::{self, Path};
 use crate::matrix;
 use crate::quaternion as quat;
 use crate::rotation;
-
-pub(crate) fn js(error: MathError) -> JsError {
-    JsError::new(&error.to_string())
-}
-
-pub(crate) fn array(values: &[f64]) -> Array {
-    values.iter().map(|v| JsValue::from_f64(*v)).collect()
-}
-
-pub(crate) fn finite_all(what: &str, names: &[&str], values: &[f64]) -> Result<(), JsError> {
-    for (name, value) in names.iter().zip(values) {
-        finite(&format!("{what} {name}"), *value).map_err(js)?;
-    }
-    Ok(())
-}
-
-pub(crate) fn vector(what: &str, x: f64, y: f64, z: f64) -> Result<DVec3, JsError> {
-    finite_all(what, &["x", "y", "z"], &[x, y, z])?;
-    Ok(DVec3::new(x, y, z))
-}
 
 pub(crate) fn tolerance(eps: Option<f64>) -> Result<f64, JsError> {
     let eps = eps.unwrap_or(quat::DEFAULT_EPS);
@@ -70,6 +53,7 @@ pub(crate) fn finite_quaternion(q: DQuat) -> Result<Quaternion, JsError> {
     }
 }
 
+#[cfg(feature = "api")]
 fn finite_complex(z: complex::Complex) -> Result<Complex, JsError> {
     if z.re.is_finite() && z.im.is_finite() {
         Ok(Complex(z))
@@ -89,11 +73,13 @@ pub(crate) fn index(what: &str, value: f64) -> Result<usize, JsError> {
     }
 }
 
+#[cfg(feature = "api")]
 /// A complex number `re + im i`. Immutable: every operation returns a new `Complex`.
 #[wasm_bindgen]
 #[derive(Clone, Copy)]
 pub struct Complex(pub(crate) complex::Complex);
 
+#[cfg(feature = "api")]
 #[wasm_bindgen]
 impl Complex {
     /// `new Complex(re, im)` is `re + im i`. Throws for NaN or infinite parts.
@@ -181,6 +167,8 @@ impl Quaternion {
     }
 }
 
+// The calculator scene's page needs only these two (the `scene-calculator` feature without
+// `api`); everything else of the class is in the next block.
 #[wasm_bindgen]
 impl Quaternion {
     /// `new Quaternion(w, x, y, z)` is `w + xi + yj + zk`. Throws for NaN or infinite components.
@@ -191,6 +179,18 @@ impl Quaternion {
         Ok(Quaternion(q))
     }
 
+    /// `[ax, ay, az, angle]`: a unit axis and the angle in [0, pi] (radians). The identity gives
+    /// `[1, 0, 0, 0]`. Throws for the zero quaternion.
+    #[wasm_bindgen(js_name = toAxisAngle)]
+    pub fn to_axis_angle(&self) -> Result<Array, JsError> {
+        let (axis, angle) = rotation::to_axis_angle(self.0).map_err(js)?;
+        Ok(array(&[axis.x, axis.y, axis.z, angle]))
+    }
+}
+
+#[cfg(feature = "api")]
+#[wasm_bindgen]
+impl Quaternion {
     /// The identity `1 = (1, 0, 0, 0)`, the rotation by angle 0.
     pub fn identity() -> Quaternion {
         Quaternion(quat::IDENTITY)
@@ -337,14 +337,6 @@ impl Quaternion {
         array(&matrix::to_row_major(quat::product_matrix(self.0)))
     }
 
-    /// `[ax, ay, az, angle]`: a unit axis and the angle in [0, pi] (radians). The identity gives
-    /// `[1, 0, 0, 0]`. Throws for the zero quaternion.
-    #[wasm_bindgen(js_name = toAxisAngle)]
-    pub fn to_axis_angle(&self) -> Result<Array, JsError> {
-        let (axis, angle) = rotation::to_axis_angle(self.0).map_err(js)?;
-        Ok(array(&[axis.x, axis.y, axis.z, angle]))
-    }
-
     /// `[a, b, c]`, the Euler angles in radians for `order` (see `fromEuler`). Tait-Bryan orders
     /// give the middle angle in [-pi/2, pi/2], proper Euler orders in [0, pi]. At gimbal lock
     /// (see `isGimbalLock`) the angle applied first to a vector (the last one for intrinsic
@@ -411,11 +403,13 @@ impl Quaternion {
     }
 }
 
+#[cfg(feature = "api")]
 /// A 4x4 matrix for column vectors (`v' = M v`), passed as 16 numbers row by row.
 #[wasm_bindgen]
 #[derive(Clone, Copy)]
 pub struct Matrix4(pub(crate) DMat4);
 
+#[cfg(feature = "api")]
 #[wasm_bindgen]
 impl Matrix4 {
     /// The identity matrix.
@@ -508,6 +502,7 @@ impl Matrix4 {
     }
 }
 
+#[cfg(feature = "api")]
 /// Raw component-wise `q0 + t (q1 - q0)`: no sign flip, no normalizing.
 #[wasm_bindgen]
 pub fn lerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Result<Quaternion, JsError> {
@@ -516,6 +511,7 @@ pub fn lerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Result<Quaternion, JsEr
         .map_err(js)
 }
 
+#[cfg(feature = "api")]
 /// Normalized lerp, flipping `q1` when `q0 . q1 < 0`.
 #[wasm_bindgen]
 pub fn nlerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Result<Quaternion, JsError> {
@@ -524,6 +520,7 @@ pub fn nlerp(q0: &Quaternion, q1: &Quaternion, t: f64) -> Result<Quaternion, JsE
         .map_err(js)
 }
 
+#[cfg(feature = "api")]
 /// Slerp by the sin formula; inputs normalized first. `shortest` (default true) flips `q1` when
 /// `q0 . q1 < 0`; `false` takes the long path (flips `q1` when `q0 . q1 > 0`).
 #[wasm_bindgen]
@@ -538,6 +535,7 @@ pub fn slerp(
         .map_err(js)
 }
 
+#[cfg(feature = "api")]
 /// Slerp as `q0 (q0^-1 q1)^t`; same inputs and path choice as `slerp`.
 #[wasm_bindgen(js_name = slerpPower)]
 pub fn slerp_power(

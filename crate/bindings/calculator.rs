@@ -181,6 +181,7 @@ pub fn calculator_functions() -> Result<Array, JsValue> {
     Ok(list)
 }
 
+#[cfg(feature = "scene-calculator")]
 scene_class! {
     /// The calculator scene: the typed source, the scene's `p` and `q` (expressions) and the
     /// decimals shown; the canvas is the algebra scene's bar chart of `p`, `q`, `pq` and `qp`.

@@ -15,36 +15,66 @@
 //! Conventions: radians; components in (w, x, y, z) order; matrices as 16 numbers row by row,
 //! exactly as the lecture prints them (column vectors, `v' = M v`); right-handed.
 
+// Each part is a cargo feature (Cargo.toml), all on by default: `web/pkg` is the whole API.
+// `make pkg` also builds one module per scene (`--no-default-features --features scene-ID`),
+// holding only that scene's class and what its page uses, for the playground's pages.
+#[cfg(feature = "scene-algebra")]
 pub mod algebra;
+#[cfg(any(feature = "api", feature = "scene-calculator"))]
 mod api;
+#[cfg(feature = "scene-axis-angle")]
 pub mod axis_angle;
+#[cfg(feature = "batch")]
 pub mod batch;
+#[cfg(feature = "scene-benchmark")]
 pub mod benchmark;
+#[cfg(feature = "calculator")]
 mod calculator;
+#[cfg(feature = "scene-complex")]
 pub mod complex;
+#[cfg(feature = "scene-conventions")]
 pub mod conventions;
+// A module of one scene uses only some of these.
+#[allow(dead_code)]
+mod convert;
+#[cfg(feature = "scene-gimbal")]
 pub mod gimbal;
 pub mod js;
+#[cfg(feature = "scene-pros-cons")]
 pub mod pros_cons;
 mod scene_class;
+#[cfg(feature = "scene-slerp")]
 pub mod slerp;
 pub mod surface;
 
+#[cfg(feature = "scene-algebra")]
 pub use algebra::AlgebraScene;
+#[cfg(any(feature = "api", feature = "scene-calculator"))]
 pub use api::*;
-#[allow(unused_imports)]
-pub(crate) use api::{array, finite_all, finite_quaternion, js, path, tolerance, vector};
+#[cfg(feature = "scene-axis-angle")]
 pub use axis_angle::AxisAngleScene;
+#[cfg(feature = "batch")]
 pub use batch::{
     batch_hamilton_product, batch_nlerp, batch_rotate, batch_rotation_matrices, batch_slerp,
     wasm_memory, QuaternionBatch,
 };
+#[cfg(feature = "scene-benchmark")]
 pub use benchmark::BenchmarkScene;
-pub use calculator::{calculator_functions, evaluate, CalculatorScene};
+#[cfg(feature = "scene-calculator")]
+pub use calculator::CalculatorScene;
+#[cfg(feature = "calculator")]
+pub use calculator::{calculator_functions, evaluate};
+#[cfg(feature = "scene-complex")]
 pub use complex::ComplexScene;
+#[cfg(feature = "scene-conventions")]
 pub use conventions::ConventionsScene;
+#[allow(unused_imports)]
+pub(crate) use convert::{array, finite_all, js, vector};
+#[cfg(feature = "scene-gimbal")]
 pub use gimbal::GimbalScene;
+#[cfg(feature = "scene-pros-cons")]
 pub use pros_cons::ProsConsScene;
+#[cfg(feature = "scene-slerp")]
 pub use slerp::SlerpScene;
 
 use wasm_bindgen::prelude::*;

@@ -217,7 +217,7 @@ fn number(chars: &[char], start: usize) -> Result<(f64, usize), CalcError> {
         ));
     }
     let text: String = chars.get(start..end).unwrap_or_default().iter().collect();
-    let value: f64 = text.parse().map_err(|_| {
+    let value = decimal(&text).ok_or_else(|| {
         CalcError::new(
             Span::new(start, end),
             format!("'{}' is not a number", clip(&text)),
@@ -232,4 +232,19 @@ fn number(chars: &[char], start: usize) -> Result<(f64, usize), CalcError> {
         ));
     }
     Ok((value, end))
+}
+
+/// The value of a decimal literal `digits[.digits][e[+-]digits]` (as [`number`] scans it),
+/// correctly rounded to the nearest f64; `1e400` is infinite. In WebAssembly it is JavaScript's
+/// `parseFloat(text)`, which rounds the same way: Rust's `str::parse::<f64>` would add its tables of
+/// powers of ten (13 kB gzipped of the calculator's module) for this one call. Natively, `parse`.
+#[cfg(target_arch = "wasm32")]
+fn decimal(text: &str) -> Option<f64> {
+    let value = js_sys::parse_float(text);
+    (!value.is_nan()).then_some(value)
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn decimal(text: &str) -> Option<f64> {
+    text.parse().ok()
 }

@@ -16,8 +16,10 @@
 // validation with the message beside the field, getState/setState for links, and unmount.
 //
 // The core owns the state: every default comes from `XScene.defaults()`, every value shown
-// from `scene.state()` and `scene.readouts()`. Nothing here keeps a copy of it.
-import * as core from '../pkg/quaternion_playground.js';
+// from `scene.state()` and `scene.readouts()`. Nothing here keeps a copy of it. The class comes
+// from the scene's own WebAssembly module (lib/scene-modules.js), which the shell starts before
+// it mounts the scene.
+import { sceneCore } from './scene-modules.js';
 import { el, errorText, setText, isFocused } from './dom.js';
 import { numberField, slider, button } from './fields.js';
 import { attachScene, animationLoop, onDrag, prefersReducedMotion } from './canvas.js';
@@ -51,7 +53,7 @@ export const param = {
  * declaration and the core's state name different parameters (so the two cannot drift).
  */
 function paramsWithDefaults(spec) {
-  const SceneClass = core[spec.coreClass];
+  const SceneClass = sceneCore(spec.id)[spec.coreClass];
   if (!SceneClass) throw new Error(`the core has no scene class ${spec.coreClass}`);
   const defaults = SceneClass.defaults();
   const declared = Object.keys(spec.params);
@@ -130,7 +132,7 @@ export function defineScene(spec) {
     /** The names of the link parameters (known before the core is loaded). */
     paramNames: Object.keys(spec.params),
     /** The core's defaults, the state of a new scene (`XScene.defaults()`). */
-    defaults: () => core[spec.coreClass].defaults(),
+    defaults: () => sceneCore(spec.id)[spec.coreClass].defaults(),
     /** The link parameters with the core's defaults (read once, after the core is loaded). */
     get params() {
       params ??= paramsWithDefaults(spec);
@@ -143,7 +145,7 @@ export function defineScene(spec) {
 function mountScene(spec, root, settings) {
   const f = createFormat(settings);
   const ui = sceneLayout(root, { title: spec.heading ?? spec.title, intro: spec.intro, canvasLabel: spec.canvasLabel });
-  const SceneClass = core[spec.coreClass];
+  const SceneClass = sceneCore(spec.id)[spec.coreClass];
   const { scene, fit } = attachScene(ui, SceneClass, settings);
   const unit = () => settings.get().angleUnit;
   const followSettings = () => {

@@ -5,12 +5,15 @@
 // with import() on the first run, so the playground does not load them otherwise. `make bench`
 // runs the full version of the same comparison (bench/run.mjs). The N chosen is the core's
 // state; the measurements are shown, not kept in links.
-import * as core from '../pkg/quaternion_playground.js';
+import { coreOf } from '../lib/scene-modules.js';
 import { defineScene, param } from '../lib/scene-kit.js';
 import { el, errorText, setText } from '../lib/dom.js';
 import { button } from '../lib/fields.js';
 import { readoutRow } from '../lib/layout.js';
 import { renderFormula } from '../lib/formula.js';
+
+/** This scene's WebAssembly module (started by the shell before it mounts the scene). */
+const core = coreOf('benchmark');
 
 const SIZES = ['64', '4096', '65536'];
 const WORKLOADS = [

@@ -3,11 +3,14 @@
 // matrix form, complex products and quotients, inverses as q*/|q|^2). The source, p, q and the
 // decimals are the core's state (CalculatorScene); bad input is underlined and the last good
 // result stays, marked as stale.
-import * as core from '../pkg/quaternion_playground.js';
+import { coreOf } from '../lib/scene-modules.js';
 import { defineScene, param } from '../lib/scene-kit.js';
 import { el, errorText, setText, isFocused } from '../lib/dom.js';
 import { readoutRow } from '../lib/layout.js';
 import { renderFormula } from '../lib/formula.js';
+
+/** This scene's WebAssembly module (started by the shell before it mounts the scene). */
+const core = coreOf('calculator');
 
 const PRESETS = [
   ['Product (5.10)', '(1 + 2i + 3j + 4k)(5 + 6i + 7j + 8k)'],

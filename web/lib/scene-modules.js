@@ -1,0 +1,73 @@
+// The WebAssembly of each scene: a module of its own (web/pkg-scenes/<id>/, which `make pkg`
+// builds with only that scene's class and what its page uses: README, "Loading"). A page
+// fetches and starts the module of the scene it shows, and another scene's module only when
+// that scene is shown. web/pkg, the whole JS API, is for scripts and tests; the pages do not
+// load it.
+//
+//   await loadSceneCore('slerp');   // fetches, compiles and starts slerp's module once
+//   sceneCore('slerp').SlerpScene   // the started module (throws if it is not started yet)
+
+/** The modules by scene id (a dynamic import each, so each is a chunk with its own .wasm). */
+const MODULES = {
+  complex: () => import('../pkg-scenes/complex/complex.js'),
+  algebra: () => import('../pkg-scenes/algebra/algebra.js'),
+  'axis-angle': () => import('../pkg-scenes/axis-angle/axis-angle.js'),
+  conventions: () => import('../pkg-scenes/conventions/conventions.js'),
+  slerp: () => import('../pkg-scenes/slerp/slerp.js'),
+  gimbal: () => import('../pkg-scenes/gimbal/gimbal.js'),
+  'pros-cons': () => import('../pkg-scenes/pros-cons/pros-cons.js'),
+  calculator: () => import('../pkg-scenes/calculator/calculator.js'),
+  benchmark: () => import('../pkg-scenes/benchmark/benchmark.js'),
+};
+
+/** @type {Map<string, Promise<any>>} */
+const starting = new Map();
+/** @type {Map<string, { core: any, exports: any }>} */
+const started = new Map();
+
+/**
+ * Fetches and starts the module of scene `id` (once per page; several callers share it).
+ * Resolves to the module (its classes and functions). A failed load (offline, say) is
+ * forgotten, so the next call tries again.
+ * @param {string} id
+ */
+export function loadSceneCore(id) {
+  let promise = starting.get(id);
+  if (!promise) {
+    const load = MODULES[id];
+    if (!load) return Promise.reject(new Error(`there is no WebAssembly module for the scene ${JSON.stringify(id)}`));
+    promise = load().then(async (core) => {
+      const exports = await core.default();
+      started.set(id, { core, exports });
+      return core;
+    });
+    promise.catch(() => starting.delete(id));
+    starting.set(id, promise);
+  }
+  return promise;
+}
+
+/**
+ * The started module of scene `id`; throws if `loadSceneCore(id)` has not finished.
+ * @param {string} id
+ */
+export function sceneCore(id) {
+  const entry = started.get(id);
+  if (!entry) throw new Error(`the WebAssembly module of the scene ${JSON.stringify(id)} has not started yet`);
+  return entry.core;
+}
+
+/** The bytes of WebAssembly memory the started module of scene `id` uses. */
+export function sceneMemoryBytes(id) {
+  const entry = started.get(id);
+  return entry ? entry.exports.memory.buffer.byteLength : 0;
+}
+
+/**
+ * The module of scene `id` as an object whose properties are read when used, for a scene file
+ * that calls its module's functions (`core.evaluate(...)`) after the scene is mounted. A static
+ * import of the module would put it into the first chunk of every page.
+ * @param {string} id
+ * @returns {any}
+ */
+export const coreOf = (id) => new Proxy({}, { get: (_, name) => sceneCore(id)[name] });
