@@ -327,10 +327,15 @@ async function main() {
     const start = {
       wasm: fileSize(wasmFile),
       glue: fileSize(path.join(webDir, 'pkg', 'quaternion_playground.js')),
+      // One module per scene (make pkg: web/pkg-scenes/<id>), the .wasm the pages load.
+      scene_modules: Object.fromEntries(
+        fs.readdirSync(path.join(webDir, 'pkg-scenes')).map((id) => [id, fileSize(path.join(webDir, 'pkg-scenes', id, `${id}_bg.wasm`))]),
+      ),
       page_js: startupJs(pageDir),
       compile_ms: startup.compile_ms,
       instantiate_ms: startup.instantiate_ms,
     };
+    const largestScene = Object.entries(start.scene_modules).reduce((a, b) => (b[1].gzip_bytes > a[1].gzip_bytes ? b : a));
     const at = (kind, n) => workloads.find((w) => w.kind === kind && w.n === n)?.headline;
     const p4096 = at('product', 4096);
     const r4096 = at('rotate', 4096);
@@ -373,7 +378,7 @@ async function main() {
       budgetLine('rotate N=4096: speed-up vs the fastest JS peer', summary.rotate_4096_speedup_vs_fastest_js, BUDGET.speedup, 'higher'),
       budgetLine('product N=4096: WASM time / native glam time', summary.product_4096_wasm_over_native, BUDGET.overNative, 'lower'),
       budgetLine('rotate N=4096: WASM time / native glam time', summary.rotate_4096_wasm_over_native, BUDGET.overNative, 'lower'),
-      budgetLine('playground .wasm gzipped, bytes', summary.wasm_gzip_bytes, BUDGET.wasmGzip, 'lower'),
+      budgetLine(`largest scene module (.wasm) gzipped, bytes (${largestScene[0]}; the whole JS API, web/pkg, which no page loads: ${summary.wasm_gzip_bytes})`, largestScene[1].gzip_bytes, BUDGET.wasmGzip, 'lower'),
       budgetLine(`first frame after navigation, cold, unthrottled, ms (worst: ${where(L.first_frame_ms)})`, summary.first_frame_ms, BUDGET.firstFrameMs, 'lower'),
       budgetLine(`first frame after navigation, cold, slow 4G and 4x CPU, ms (worst: ${where(L.first_frame_slow4g_ms)})`, summary.first_frame_slow4g_ms, BUDGET.firstFrameSlow4gMs, 'lower'),
       budgetLine(`.wasm fetched before the first frame, gzipped bytes (worst: ${where(L.wasm_first_gzip_bytes)})`, summary.wasm_first_gzip_bytes, BUDGET.wasmFirstGzip, 'lower'),
