@@ -15,11 +15,12 @@
 //
 // `compact=1` shows the picture, the formula and the controls only (no intro, share buttons,
 // presets or readout list). If the core cannot load, the frame says why and how to fix it
-// (lib/load-core.js; public/embed-check.js when this module itself cannot load).
-import * as core from './pkg/quaternion_playground.js';
+// (lib/load-core.js; public/embed-check.js when this module itself cannot load). Only this
+// scene's WebAssembly module is loaded (lib/scene-modules.js).
+import { loadSceneCore, sceneLoadNotice } from './lib/scene-modules.js';
 import { createSettings } from './lib/settings.js';
 import { hostScene, takeCompact } from './lib/host.js';
-import { loadCore, loadFailure } from './lib/load-core.js';
+import { loadFailure } from './lib/load-core.js';
 import { quote } from './lib/state.js';
 import { parseOrigins, controlMessage, statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
@@ -54,7 +55,6 @@ function postHeight(origins) {
 }
 
 async function main() {
-  const { notice } = await loadCore();
   const { pairs, compact, messages } = takeCompact(new URLSearchParams(location.search));
   const params = new URLSearchParams(pairs);
   document.documentElement.classList.toggle('compact', compact === true);
@@ -64,6 +64,9 @@ async function main() {
     messages.push(id === null ? 'no scene was named (scene=...); showing the first one' : `there is no scene ${quote(id)}; showing the first one`);
     scene = SCENES[0];
   }
+  // Only this scene's WebAssembly module (lib/scene-modules.js).
+  const core = await loadSceneCore(scene.id);
+  const notice = sceneLoadNotice(scene.id);
   const { origins, messages: originMessages } = parseOrigins(params.get('origins'));
   messages.push(...originMessages);
   // Each embed has its own settings, not saved (a link says everything).

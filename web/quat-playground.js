@@ -7,16 +7,16 @@
 // The attributes are the link parameters of the scene (lib/state.js); changing one at run time
 // changes that part of the scene. Several elements on a page are independent: each has its own
 // shadow root, canvas, scene object in the WASM core and settings; they share only the loaded
-// WASM module. Scripts may also use `element.state` (read) and `element.setState({ t: 0.5 })`.
+// WASM module of their scene. Scripts may also use `element.state` (read) and `element.setState({ t: 0.5 })`.
 // The attribute `compact` (or compact="1") shows the picture, the formula and the controls only.
 // If the core cannot load, the element says why and how to fix it (lib/load-core.js). If this
 // module itself cannot load (no CORS header on another origin), no code of ours runs: the
 // element is never upgraded, and shows only what the host put inside it (README, "Embedding").
-import * as core from './pkg/quaternion_playground.js';
+import { loadSceneCore, sceneLoadNotice } from './lib/scene-modules.js';
 import { el, errorText } from './lib/dom.js';
 import { createSettings } from './lib/settings.js';
 import { hostScene, attributePairs, takeCompact } from './lib/host.js';
-import { loadCore as loadWasm, loadFailure } from './lib/load-core.js';
+import { loadFailure } from './lib/load-core.js';
 import { quote, SETTING_PARAMS } from './lib/state.js';
 import { statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
@@ -25,8 +25,6 @@ import { formulasTypeset } from './lib/formula.js';
 const STYLE_URL = new URL('./style.css', import.meta.url).href;
 const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
 
-/** The WASM core, loaded once for every element of the page; `{ core, notice }`. */
-const loadCore = () => loadWasm().then(({ notice }) => ({ core, notice }));
 
 /** Attributes that are the host page's, not link parameters. */
 const HOST_ATTRIBUTE = (n) => n === 'class' || n === 'id' || n === 'style' || n === 'hidden' || n === 'slot' || n === 'part' || n === 'title' || n === 'lang' || n === 'tabindex' || n.startsWith('aria-') || n.startsWith('data-');
@@ -123,9 +121,16 @@ export class QuatPlayground extends HTMLElement {
     const generation = ++this.#generation;
     this.#unmount();
     const messages = this.#applyCompact();
-    let loaded;
+    const id = this.getAttribute('scene');
+    let scene = SCENES.find((s) => s.id === id);
+    if (!scene) {
+      messages.push(id === null ? 'no scene was named (scene="..."); showing the first one' : `there is no scene ${quote(id)}; showing the first one`);
+      scene = SCENES[0];
+    }
+    // The scene's own WebAssembly module, started once for every element of that scene.
+    let coreModule;
     try {
-      loaded = await loadCore();
+      coreModule = await loadSceneCore(scene.id);
     } catch (err) {
       if (generation !== this.#generation || !this.isConnected) return;
       // In place of the scene: what failed, and the fix (a LoadError says both).
@@ -135,13 +140,8 @@ export class QuatPlayground extends HTMLElement {
       return;
     }
     if (generation !== this.#generation || !this.isConnected) return;
-    const id = this.getAttribute('scene');
-    if (loaded.notice) messages.push(loaded.notice);
-    let scene = SCENES.find((s) => s.id === id);
-    if (!scene) {
-      messages.push(id === null ? 'no scene was named (scene="..."); showing the first one' : `there is no scene ${quote(id)}; showing the first one`);
-      scene = SCENES[0];
-    }
+    const notice = sceneLoadNotice(scene.id);
+    if (notice) messages.push(notice);
     this.#scene = scene;
     this.#root.dataset.scene = scene.id;
     try {
@@ -153,7 +153,7 @@ export class QuatPlayground extends HTMLElement {
         if (s.theme === 'system') delete this.#frame.dataset.theme;
         else this.#frame.dataset.theme = s.theme;
       });
-      this.#host = hostScene(this.#root, scene, { core: loaded.core, settings, share: { base: BASE } });
+      this.#host = hostScene(this.#root, scene, { core: coreModule, settings, share: { base: BASE } });
       this.#host.load(attributePairs(this).filter(([n]) => !HOST_ATTRIBUTE(n) && n !== 'compact'));
     } catch (err) {
       messages.push(`This scene could not start: ${errorText(err)}`);

@@ -1,5 +1,5 @@
-// Loading the WebAssembly core for an embedded scene (embed.js, quat-playground.js), and saying
-// in plain words why it failed when it does (README, "Embedding", "When loading fails").
+// Starting a WebAssembly module (each scene's: lib/scene-modules.js), and saying in plain words
+// why it failed when it does (README, "Embedding", "When loading fails").
 //
 // The loader fetches the .wasm itself, with the same URL, CORS mode and credentials as the
 // page's <link rel="preload" as="fetch" crossorigin> (so the preloaded response is used: still
@@ -12,11 +12,7 @@
 // - bytes that are not WebAssembly;
 // - a wrong Content-Type with the right bytes: wasm-bindgen then compiles from the downloaded
 //   bytes instead of while streaming, which works, so this is a notice, not a failure.
-import init from '../pkg/quaternion_playground.js';
 import { el, errorText } from './dom.js';
-
-/** The .wasm of the core (Vite gives it its hashed name in the build). */
-export const WASM_URL = new URL('../pkg/quaternion_playground_bg.wasm', import.meta.url).href;
 
 /** What the host must send, said once for every message. */
 const CORS_FIX = 'The host of the playground must send the header "Access-Control-Allow-Origin: *" with the files of its folder (GitHub Pages does), or this page must come from the same origin as the playground.';
@@ -53,46 +49,48 @@ async function fetchFailure(url, what) {
   return new LoadError('network', `${what} ${url} could not be fetched: the server did not answer (offline, or a wrong address).`, 'Check the connection, and that the playground is served at that address.');
 }
 
-let loading = null;
-
 /**
- * Loads the core once per page. Resolves with `{ notice }` (a sentence, or '' when all is
- * well); rejects with a LoadError saying what went wrong and how to fix it.
- * @returns {Promise<{ notice: string }>}
+ * Fetches the .wasm at `url` and starts it with `init` (a wasm-bindgen module's default export).
+ * Resolves with `{ exports, notice }` (`notice`: a sentence, or '' when all is well); rejects with
+ * a LoadError saying what went wrong and how to fix it.
+ * @param {(options: { module_or_path: Response }) => Promise<any>} init
+ * @param {string} url
+ * @returns {Promise<{ exports: any, notice: string }>}
  */
-export function loadCore() {
-  loading ??= load();
-  return loading;
-}
-
-async function load() {
+export async function startWasm(init, url) {
   const what = 'The WebAssembly file';
   let response;
   try {
-    response = await fetch(WASM_URL);
+    response = await fetch(url);
   } catch {
-    throw await fetchFailure(WASM_URL, what);
+    throw await fetchFailure(url, what);
   }
   if (!response.ok) {
-    throw new LoadError('http', `${what} ${WASM_URL} could not be loaded: the server answered ${response.status} ${response.statusText}`.trim() + '.', MISSING_FIX);
+    throw new LoadError('http', `${what} ${url} could not be loaded: the server answered ${response.status} ${response.statusText}`.trim() + '.', MISSING_FIX);
   }
   const type = mediaType(response);
   if (type === 'text/html') {
-    throw new LoadError('html', `${what} ${WASM_URL} could not be loaded: the server sent an HTML page (Content-Type text/html) instead, so the file is probably missing there.`, `${MISSING_FIX} ${TYPE_FIX}`);
+    throw new LoadError('html', `${what} ${url} could not be loaded: the server sent an HTML page (Content-Type text/html) instead, so the file is probably missing there.`, `${MISSING_FIX} ${TYPE_FIX}`);
   }
+  let exports;
   try {
     // wasm-bindgen compiles while the file streams in when the type is application/wasm, and
     // from the downloaded bytes otherwise.
-    await init({ module_or_path: response });
+    exports = await init({ module_or_path: response });
   } catch (err) {
     if (err instanceof WebAssembly.CompileError) {
-      throw new LoadError('not-wasm', `${what} ${WASM_URL} could not be loaded: it is not WebAssembly (the server sent Content-Type ${type || 'none'}): ${errorText(err)}`, `${MISSING_FIX} ${TYPE_FIX}`);
+      throw new LoadError('not-wasm', `${what} ${url} could not be loaded: it is not WebAssembly (the server sent Content-Type ${type || 'none'}): ${errorText(err)}`, `${MISSING_FIX} ${TYPE_FIX}`);
     }
     throw new LoadError('start', `The WebAssembly core could not start: ${errorText(err)}`, 'Use a browser with WebAssembly (any current one), and keep the files of one build together.');
   }
   const notice = type === 'application/wasm' ? '' : `The server sent the WebAssembly file as ${type || 'a file with no Content-Type'}; it must send Content-Type application/wasm. The scene works, but it starts more slowly.`;
   if (notice) console.warn(notice);
-  return { notice };
+  return { exports, notice };
+}
+
+/** A scene's script (a chunk of the build) could not be imported. */
+export function scriptFailure(err) {
+  return new LoadError('script', `The scene's script could not be loaded: ${errorText(err)}.`, `${CORS_FIX} ${MISSING_FIX}`);
 }
 
 /**
