@@ -11,7 +11,7 @@ import path from 'node:path';
 const here = (file) => fileURLToPath(new URL(file, import.meta.url));
 
 /** The scene ids in the lecture's order, as lib/scene-modules.js lists their modules. */
-const SCENE_IDS = [...fs.readFileSync(here('./lib/scene-modules.js'), 'utf8').matchAll(/^\s+'?([a-z-]+)'?: \(\) => import\('\.\.\/pkg-scenes\//gm)].map((m) => m[1]);
+const SCENE_IDS = [...fs.readFileSync(here('./lib/scene-modules.js'), 'utf8').matchAll(/^\s+'?([a-z-]+)'?: \[?\(\) => import\('\.\.\/pkg-scenes\//gm)].map((m) => m[1]);
 
 /**
  * Starts the .wasm download with the page. Each scene has a module of its own

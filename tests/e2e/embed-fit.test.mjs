@@ -180,7 +180,7 @@ describe('when loading fails, the frame and the element say why and how to fix i
       const scope = host ? p : (await p.waitForFunction(() => document.getElementById('f').contentWindow), embedFrame(p));
       const box = await failureIn(scope, host);
       assert.equal(box.kind, 'cors', `${where}: ${box.text}`);
-      assert.match(box.text, /The WebAssembly file http:\/\/127\.0\.0\.1:\d+\/courses\/vgp334\/playground\/assets\/quaternion_playground_bg-[\w-]+\.wasm was blocked by CORS/, where);
+      assert.match(box.text, /The WebAssembly file http:\/\/127\.0\.0\.1:\d+\/courses\/vgp334\/playground\/assets\/slerp_bg-[\w-]+\.wasm was blocked by CORS/, where);
       assert.match(box.text, host ? /which this page \(origin http:\/\/localhost:\d+\) needs/ : /sandboxed, so its origin is "null"/, where);
       assert.match(box.text, FIX_CORS, where);
       assert.ok(box.width > 300 && box.height > 60, `${where}: a visible box, ${box.width} x ${box.height}`);

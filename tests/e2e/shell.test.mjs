@@ -68,8 +68,10 @@ describe('every scene', () => {
         assert.ok(stats.drawnFraction > 0.01, `${id}: the canvas looks blank (${(stats.drawnFraction * 100).toFixed(2)}% drawn)`);
         assert.equal(stats.width, Math.round(stats.cssWidth * stats.dpr), `${id}: canvas backing width`);
         const file = await screenshot(page, id);
-        // Warm up past the JIT's tiering, then time frames (update + draw) of this scene.
-        await timeFrames(page, 6);
+        // Warm up past the JIT's tiering and one full cycle of every animation (axis-angle's θ
+        // runs 0 to 4π in about 760 frames, and the buffers of its swept arc are largest at the
+        // end of it), then time frames (update + draw) of this scene.
+        await timeFrames(page, 20);
         const before = await page.evaluate(() => window.__qp.memoryBytes());
         const times = await timeFrames(page, 60); // 3000 frames
         const afterBytes = await page.evaluate(() => window.__qp.memoryBytes());

@@ -99,15 +99,28 @@ export function fitFormulas(boxes, { slide = false, min = 0.5 } = {}) {
       else box.style.removeProperty('--formula-scale');
     });
   apply();
-  // Text that does not scale (a note, the margins between blocks) can still leave the formulas
-  // too tall: shrink them a little more, twice at most.
-  for (let round = 0; slide && shown.length && round < 2; round++) {
-    const top = shown[0].getBoundingClientRect().top;
-    const bottom = Math.max(...shown.map((box) => box.getBoundingClientRect().bottom));
-    const room = window.innerHeight - 8 - top;
-    if (bottom - top <= room || scales.every((s) => s <= min)) break;
-    const shrink = (0.98 * room) / (bottom - top);
-    scales.forEach((s, i) => (scales[i] = s * shrink));
+  // What does not scale (a note, margins, spacing in px) can still leave a formula too wide or
+  // the formulas too tall: shrink them a little more, three times at most.
+  for (let round = 0; shown.length && round < 3; round++) {
+    let changed = false;
+    shown.forEach((box, i) => {
+      const extra = overflowWidth(box);
+      if (extra > 1 && scales[i] > min) {
+        scales[i] *= (0.97 * box.clientWidth) / (box.clientWidth + extra);
+        changed = true;
+      }
+    });
+    if (slide) {
+      const top = shown[0].getBoundingClientRect().top;
+      const bottom = Math.max(...shown.map((box) => box.getBoundingClientRect().bottom));
+      const room = window.innerHeight - 8 - top;
+      if (bottom - top > room && scales.some((s) => s > min)) {
+        const shrink = (0.98 * room) / (bottom - top);
+        scales.forEach((s, i) => (scales[i] = s * shrink));
+        changed = true;
+      }
+    }
+    if (!changed) break;
     apply();
   }
   for (const box of shown) box.toggleAttribute('data-overflow', overflowWidth(box) > 1);

@@ -25,7 +25,7 @@ import { numberField, slider, button } from './fields.js';
 import { attachScene, animationLoop, onDrag, prefersReducedMotion } from './canvas.js';
 import { sceneLayout, readoutRow, fitFormulas as fitBoxes } from './layout.js';
 import { createFormat } from './format.js';
-import { renderFormula } from './formula.js';
+import { renderFormula, formulasTypeset } from './formula.js';
 import { emphasis } from './settings.js';
 import { number, numbers, choice, flag, text } from './state.js';
 
@@ -253,6 +253,11 @@ function mountScene(spec, root, settings) {
     fitBoxes(Array.from(body.querySelectorAll('.formula')), { slide: getComputedStyle(ui.stage).display === 'contents' });
   };
   const formulaObserver = new ResizeObserver(() => fitFormulas());
+  // A font that arrives late (KaTeX's, the math font) widens the formulas inside their boxes
+  // without resizing the boxes: fit again then.
+  const refit = () => fitFormulas();
+  document.fonts?.addEventListener('loadingdone', refit);
+  cleanups.push(() => document.fonts?.removeEventListener('loadingdone', refit));
   cleanups.push(() => formulaObserver.disconnect());
 
   const loop = animationLoop(
@@ -333,6 +338,8 @@ function mountScene(spec, root, settings) {
   refresh();
   follow();
   for (const box of root.querySelectorAll('.formula')) formulaObserver.observe(box);
+  // KaTeX loads after the first frame: fit again once it has typeset the formulas.
+  formulasTypeset().then(refit, () => {});
 
   const instance = {
     /** One update and draw, for measuring the frame time. */
