@@ -6,6 +6,7 @@
 // fetched when the scene is first shown.
 import { loadSceneCore, sceneCore, sceneMemoryBytes } from './lib/scene-modules.js';
 import { el, errorText } from './lib/dom.js';
+import { loadFailure } from './lib/load-core.js';
 import { quote, describeParams, SETTING_PARAMS } from './lib/state.js';
 import { presenter } from './lib/presenter.js';
 import { createSettings } from './lib/settings.js';
@@ -45,7 +46,8 @@ async function mount(scene, query) {
     await loadSceneCore(scene.id);
   } catch (err) {
     if (wanted !== scene) return;
-    root.replaceChildren(el('p', { class: 'message has-message', role: 'alert' }, `This scene could not start: ${errorText(err)}`));
+    // What failed and the fix (a LoadError says both: lib/load-core.js).
+    root.replaceChildren(loadFailure(err));
     console.error(err);
     return;
   }

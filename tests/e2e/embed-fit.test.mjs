@@ -15,6 +15,7 @@ import path from 'node:path';
 
 import { launchBrowser, repoDir } from './server.mjs';
 import { startStaticServer } from './static-server.mjs';
+import { drawnFraction } from './layout-probe.mjs';
 import { VIEWPORT, screenshot } from './harness.mjs';
 
 const DIST = path.join(repoDir, 'dist');
@@ -86,22 +87,7 @@ async function noCsp(p) {
 const embedFrame = (p) => p.frames().find((f) => f.url().includes('embed.html'));
 
 /** The fraction of non-background pixels of the scene canvas in `scope` (a page or frame). */
-function drawn(scope, host = null) {
-  return scope.evaluate((host) => {
-    const root = host ? document.querySelector(host).shadowRoot : document;
-    const canvas = root.querySelector('.scene-canvas');
-    if (!canvas || !canvas.width) return 0;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const c = copy.getContext('2d');
-    c.drawImage(canvas, 0, 0);
-    const d = c.getImageData(0, 0, copy.width, copy.height).data;
-    let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - d[0]) + Math.abs(d[i + 1] - d[1]) + Math.abs(d[i + 2] - d[2]) > 24) n++;
-    return n / (d.length / 4);
-  }, host);
-}
+const drawn = (scope, host = null) => scope.evaluate(drawnFraction, { host });
 
 /** The failure box in `scope` (inside the shadow root of `host` when given), once shown. */
 async function failureIn(scope, host = null) {

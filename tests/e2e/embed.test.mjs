@@ -16,6 +16,7 @@ import { pathToFileURL } from 'node:url';
 
 import { launchBrowser, repoDir, webDir } from './server.mjs';
 import { startStaticServer } from './static-server.mjs';
+import { drawnFraction as drawnPixels } from './layout-probe.mjs';
 import { VIEWPORT, screenshot, sleep } from './harness.mjs';
 
 const DIST = path.join(repoDir, 'dist');
@@ -112,24 +113,8 @@ async function assertClean(page, problems, when) {
   assert.deepEqual(all, [], `${when}: expected no problems, got:\n  ${all.join('\n  ')}`);
 }
 
-/** The fraction of a canvas's pixels that are not the background, in `scope` (a page or frame). */
-function drawnFraction(scope, hostSelector = null) {
-  return scope.evaluate((hostSelector) => {
-    const root = hostSelector ? document.querySelector(hostSelector).shadowRoot : document;
-    const canvas = root.querySelector('.scene-canvas');
-    if (!canvas || !canvas.width) return 0;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const c = copy.getContext('2d');
-    c.drawImage(canvas, 0, 0);
-    const d = c.getImageData(0, 0, copy.width, copy.height).data;
-    const [r0, g0, b0] = [d[0], d[1], d[2]];
-    let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - r0) + Math.abs(d[i + 1] - g0) + Math.abs(d[i + 2] - b0) > 24) n++;
-    return n / (d.length / 4);
-  }, hostSelector);
-}
+/** The fraction of a scene canvas's pixels that are not the background, in `scope` (a page or frame). */
+const drawnFraction = (scope, host = null) => scope.evaluate(drawnPixels, { host });
 
 /** A link value as state.js writes it: %-escaped, commas kept. */
 const encode = (v) => encodeURIComponent(Array.isArray(v) ? v.join(',') : typeof v === 'boolean' ? (v ? '1' : '0') : String(v)).replace(/%2C/gi, ',');

@@ -13,6 +13,7 @@ import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
 import { webDir } from './server.mjs';
+import { drawnFraction } from './layout-probe.mjs';
 
 export const FIREFOX_PATH = process.env.QP_FIREFOX ?? '/usr/bin/firefox-esr';
 /** The viewport of a page unless one is given (the Chromium harness's). */
@@ -101,27 +102,9 @@ export async function openFirefoxPage(browser, url, { viewport = FIREFOX_VIEWPOR
 
 /**
  * The fraction of a canvas's pixels that differ from `background` (RGB) by more than 24 in
- * sum, read back in the page. `selector` finds the canvas, inside the shadow root of `host`
- * when given.
+ * sum, read back in the page (layout-probe.mjs). `selector` finds the canvas, inside the
+ * shadow root of `host` when given.
  */
 export function canvasDrawn(page, { selector = '.scene-canvas', host = null, background = [18, 22, 33] } = {}) {
-  return page.evaluate(
-    (selector, host, background) => {
-      const root = host ? document.querySelector(host)?.shadowRoot : document;
-      const canvas = root?.querySelector(selector);
-      if (!canvas || !canvas.width || !canvas.height) return 0;
-      const copy = document.createElement('canvas');
-      copy.width = canvas.width;
-      copy.height = canvas.height;
-      const c = copy.getContext('2d');
-      c.drawImage(canvas, 0, 0);
-      const d = c.getImageData(0, 0, copy.width, copy.height).data;
-      let n = 0;
-      for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - background[0]) + Math.abs(d[i + 1] - background[1]) + Math.abs(d[i + 2] - background[2]) > 24) n++;
-      return n / (d.length / 4);
-    },
-    selector,
-    host,
-    background,
-  );
+  return page.evaluate(drawnFraction, { selector, host, background });
 }

@@ -1,6 +1,7 @@
-// What the layout suite measures, as functions that run in the page (page.evaluate), so that the
-// same measurements serve Chromium (playwright-core) and Firefox (puppeteer-core); and the
-// claims checked on those measurements, shared by layout.test.mjs and layout-firefox.test.mjs.
+// What the page tests measure in the page, as functions that run there (page.evaluate), so that
+// the same measurements serve Chromium (playwright-core) and Firefox (puppeteer-core): the
+// layout's boxes, a screenshot's edge pixels, how much of a canvas is drawn; and the claims of
+// the layout suite on those boxes (layout.test.mjs, layout-firefox.test.mjs).
 import assert from 'node:assert/strict';
 
 /** Half a pixel: boxes are compared in CSS px, rounded by the layout to device pixels. */
@@ -149,4 +150,26 @@ export async function edgePixels({ png, rgb, tolerance = 60, band = 4 }) {
     }
   }
   return { edge, near, fraction: near / Math.max(1, edge) };
+}
+
+/**
+ * The fraction of a scene canvas's pixels that differ from `background` (RGB; by default the
+ * canvas's first pixel) by more than 24 in sum, read back in the page. `selector` finds the
+ * canvas, inside the shadow root of `host` when given (an element). Runs in the page:
+ * `scope.evaluate(drawnFraction, { host })`, in Chromium (a page or a frame) and Firefox.
+ */
+export function drawnFraction({ selector = '.scene-canvas', host = null, background = null } = {}) {
+  const root = host ? document.querySelector(host)?.shadowRoot : document;
+  const canvas = root?.querySelector(selector);
+  if (!canvas || !canvas.width || !canvas.height) return 0;
+  const copy = document.createElement('canvas');
+  copy.width = canvas.width;
+  copy.height = canvas.height;
+  const c = copy.getContext('2d');
+  c.drawImage(canvas, 0, 0);
+  const d = c.getImageData(0, 0, copy.width, copy.height).data;
+  const [r0, g0, b0] = background ?? [d[0], d[1], d[2]];
+  let n = 0;
+  for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - r0) + Math.abs(d[i + 1] - g0) + Math.abs(d[i + 2] - b0) > 24) n++;
+  return n / (d.length / 4);
 }
