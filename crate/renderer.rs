@@ -12,6 +12,7 @@
 //! 7 px, pieces that meet end to end) they look the same.
 
 use std::cell::RefCell;
+use std::collections::HashMap;
 
 use js_sys::{Function, Reflect};
 use wasm_bindgen::{JsCast, JsValue};
@@ -22,6 +23,26 @@ use crate::picture::{Align, Drawn, Layer, LayerKey, Paint, Rgb, Shape};
 
 fn css(color: Rgb) -> String {
     format!("rgb({}, {}, {})", color[0], color[1], color[2])
+}
+
+thread_local! {
+    /// The CSS text of each colour used, as a JavaScript string made once: a frame sets a
+    /// colour hundreds of times, and a string from Rust is decoded anew each time it crosses.
+    static CSS: RefCell<HashMap<Rgb, JsValue>> = RefCell::new(HashMap::new());
+}
+
+/// `color`'s CSS text as a JavaScript string, from [`CSS`] (emptied past 4096 colours).
+fn css_value(color: Rgb) -> JsValue {
+    CSS.with(|cache| {
+        let mut cache = cache.borrow_mut();
+        if cache.len() > 4096 {
+            cache.clear();
+        }
+        cache
+            .entry(color)
+            .or_insert_with(|| JsValue::from_str(&css(color)))
+            .clone()
+    })
 }
 
 /// The canvas state last set, so that a frame of hundreds of shapes crosses into the browser
@@ -39,16 +60,20 @@ struct Pen {
 }
 
 impl Pen {
+    // The setters that take any JavaScript value are deprecated in web-sys only in favour of
+    // the typed ones (a string, a gradient, a pattern); a string value is what they take.
+    #[allow(deprecated)]
     fn fill(&mut self, ctx: &CanvasRenderingContext2d, color: Rgb) {
         if self.fill != Some(color) {
-            ctx.set_fill_style_str(&css(color));
+            ctx.set_fill_style(&css_value(color));
             self.fill = Some(color);
         }
     }
 
+    #[allow(deprecated)]
     fn stroke(&mut self, ctx: &CanvasRenderingContext2d, color: Rgb) {
         if self.stroke != Some(color) {
-            ctx.set_stroke_style_str(&css(color));
+            ctx.set_stroke_style(&css_value(color));
             self.stroke = Some(color);
         }
     }

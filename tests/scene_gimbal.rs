@@ -10,7 +10,8 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use common::*;
 use glam::{DQuat, DVec3, EulerRot};
 use quaternion_playground::euler::{to_euler, EulerOrder, ORDER_NAMES};
-use quaternion_playground::picture::Shape;
+use quaternion_playground::picture::{Drawn, Shape};
+use quaternion_playground::scene::Camera;
 use quaternion_playground::scene::ROTATION_AXIS_COLOR;
 use quaternion_playground::scenes::gimbal::*;
 use quaternion_playground::MathError;
@@ -425,14 +426,21 @@ fn frame_draws_sorted_rings_a_legend_and_at_the_lock_a_banner_and_the_lost_axis(
     let mut g = GimbalScene::default();
     g.set_t(0.3).expect("finite");
     let interpolating = g.frame(W, H, 1.0).expect("draws");
-    assert!(
-        polylines_of(&interpolating, EULER_COLOR) >= 48,
-        "the Euler path"
-    );
-    assert!(
-        polylines_of(&interpolating, SLERP_COLOR) >= 48,
-        "the slerp path"
-    );
+    // Each path through its 49 samples, in runs on the near and the far side of its sphere.
+    for (color, what) in [
+        (EULER_COLOR, "the Euler path"),
+        (SLERP_COLOR, "the slerp path"),
+    ] {
+        let points: usize = interpolating
+            .iter()
+            .filter(|d| d.paint.stroke.map(|s| (s.0, s.2)) == Some((color, 2.5)))
+            .map(|d| match &d.shape {
+                Shape::Polyline { points } => points.len() - 1,
+                _ => 0,
+            })
+            .sum();
+        assert_eq!(points, 48, "{what}: pieces drawn");
+    }
     assert!(texts(&interpolating).iter().any(|t| t.starts_with("slerp")));
     let extrinsic = gimbal("XYZEx", [0.3, 0.4, 0.5])
         .frame(W, H, 1.0)
@@ -451,6 +459,242 @@ fn frame_draws_sorted_rings_a_legend_and_at_the_lock_a_banner_and_the_lost_axis(
             }
         }
     }
+}
+
+/// The projection of ring `n` of `g` seen by `camera` on a W x H viewport, sampled at `k`
+/// angles from its reference direction: screen points and depths, from the rings' geometry
+/// (ring n is the circle of radius `RING_RADII[n]` about `world_axes[n]`).
+fn ring_samples(g: &GimbalScene, camera: &Camera, n: usize, k: usize) -> Vec<([f64; 2], f64)> {
+    let rings = g.rings();
+    let (u, axis) = (rings.references[n], rings.world_axes[n]);
+    let v = axis.cross(u);
+    (0..k)
+        .map(|s| {
+            let phi = 2.0 * PI * s as f64 / k as f64;
+            let p = camera.project((u * phi.cos() + v * phi.sin()) * RING_RADII[n], W, H);
+            ([p.x, p.y], p.depth)
+        })
+        .collect()
+}
+
+/// The rings' bands (the 7 px strokes) in drawing order: (index in the frame, ring, points).
+fn bands(drawn: &[Drawn], samples: &[Vec<([f64; 2], f64)>]) -> Vec<(usize, usize, Vec<[f64; 2]>)> {
+    drawn
+        .iter()
+        .enumerate()
+        .filter(|(_, d)| d.paint.stroke.map(|s| s.2) == Some(7.0))
+        .filter_map(|(i, d)| match &d.shape {
+            Shape::Polyline { points } | Shape::Polygon { points } => {
+                let mut points = points.clone();
+                if matches!(d.shape, Shape::Polygon { .. }) {
+                    points.push(points[0]);
+                }
+                let ring = (0..3).find(|n| {
+                    samples[*n]
+                        .iter()
+                        .any(|(q, _)| (q[0] - points[0][0]).hypot(q[1] - points[0][1]) < 0.05)
+                })?;
+                Some((i, ring, points))
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// The distance from `p` to the segment `a b`, and where along it the nearest point is.
+fn to_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> (f64, f64) {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let l2 = (dx * dx + dy * dy).max(1e-18);
+    let t = (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0);
+    ((a[0] + t * dx - p[0]).hypot(a[1] + t * dy - p[1]), t)
+}
+
+/// Where segments `a b` and `c d` cross: the parameters along each.
+fn crossing(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<(f64, f64)> {
+    let r = [b[0] - a[0], b[1] - a[1]];
+    let s = [d[0] - c[0], d[1] - c[1]];
+    let den = r[0] * s[1] - r[1] * s[0];
+    if den.abs() < 1e-12 {
+        return None;
+    }
+    let q = [c[0] - a[0], c[1] - a[1]];
+    let t = (q[0] * s[1] - q[1] * s[0]) / den;
+    let u = (q[0] * r[1] - q[1] * r[0]) / den;
+    ((0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u)).then_some((t, u))
+}
+
+/// The depth of the plane through the origin perpendicular to `axis` under the screen point
+/// `p` (a W x H viewport): the eye's ray through `p` met with the plane, in view coordinates
+/// (the eye at `(0, 0, distance)` looking down -z, `focal` pixels per unit at unit depth).
+/// `None` where the ray runs almost along the plane (a ring seen edge-on there).
+fn plane_depth(camera: &Camera, axis: DVec3, p: [f64; 2]) -> Option<f64> {
+    let focal = 0.5 * W.min(H) / (0.5 * camera.fov).tan();
+    let dir = DVec3::new((p[0] - 0.5 * W) / focal, -(p[1] - 0.5 * H) / focal, -1.0);
+    let eye = DVec3::new(0.0, 0.0, camera.distance);
+    let n = camera.to_view(axis);
+    let along = n.dot(dir) / dir.length();
+    if along.abs() < 0.05 {
+        return None;
+    }
+    let s = -n.dot(eye) / n.dot(dir);
+    Some(camera.distance - (eye + dir * s).z)
+}
+
+fn posed(rng: &mut Rng) -> (GimbalScene, Camera) {
+    let order = ["YXZ", "XYZ", "ZXY", "XZYEx", "YZX", "ZYXEx"][(rng.next_u64() % 6) as usize];
+    let mut g = gimbal(
+        order,
+        [rng.range(-PI, PI), rng.range(-1.4, 1.4), rng.range(-PI, PI)],
+    );
+    let orbit = [rng.range(0.0, 2.0 * PI), rng.range(-1.2, 1.2)];
+    let refused = quaternion_playground::scenes::Scene::set_state(
+        &mut g,
+        GimbalPatch {
+            camera: Some(orbit),
+            ..GimbalPatch::default()
+        },
+    );
+    assert!(refused.is_empty(), "{refused:?}");
+    let mut camera = default_camera();
+    camera.set_orbit(orbit[0], orbit[1]).expect("finite");
+    (g, camera)
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn an_interpolating_frame_draws_every_ring_in_a_third_of_the_strokes_of_one_per_piece() {
+    // One stroke per piece drew the default interpolation at t = 0.35 in 594 strokes (three
+    // strokes for each of a ring's 60 pieces, one for each piece of the lines and paths).
+    let mut g = GimbalScene::default();
+    g.set_t(0.35).expect("finite");
+    let drawn = g.frame(W, H, 1.0).expect("draws");
+    let strokes = drawn
+        .iter()
+        .filter(|d| d.paint.stroke.is_some() && !matches!(d.shape, Shape::Text { .. }))
+        .count();
+    assert!(strokes <= 200, "{strokes} strokes, at most 200");
+    // Every point of every ring lies under its band: within half a pixel of a band's centre
+    // line (the pieces are chords), the band being one of that ring's.
+    let camera = default_camera();
+    let samples: Vec<_> = (0..3).map(|n| ring_samples(&g, &camera, n, 720)).collect();
+    let bands = bands(&drawn, &samples);
+    for (n, ring) in samples.iter().enumerate() {
+        for (p, _) in ring {
+            let nearest = bands
+                .iter()
+                .filter(|b| b.1 == n)
+                .flat_map(|b| b.2.windows(2).map(|w| to_segment(*p, w[0], w[1]).0))
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                nearest < 0.5,
+                "ring {n} at {p:?}: {nearest} px from its band"
+            );
+        }
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn where_rings_cross_the_nearer_is_drawn_over_and_a_ring_is_over_the_cube_only_in_front() {
+    let mut rng = Rng::new(12);
+    let (mut crossings, mut over_cube, mut under_cube) = (0, 0, 0);
+    for _ in 0..120 {
+        let (g, camera) = posed(&mut rng);
+        let drawn = g.frame(W, H, 1.0).expect("draws");
+        let samples: Vec<_> = (0..3).map(|n| ring_samples(&g, &camera, n, 3600)).collect();
+        let bands = bands(&drawn, &samples);
+        for (i, ring_i, pi) in &bands {
+            for (j, ring_j, pj) in &bands {
+                if ring_i >= ring_j {
+                    continue;
+                }
+                for a in pi.windows(2) {
+                    for b in pj.windows(2) {
+                        let Some((t, u)) = crossing(a[0], a[1], b[0], b[1]) else {
+                            continue;
+                        };
+                        let x = [
+                            a[0][0] + t * (a[1][0] - a[0][0]),
+                            a[0][1] + t * (a[1][1] - a[0][1]),
+                        ];
+                        let _ = u;
+                        let axes = g.rings().world_axes;
+                        let (Some(di), Some(dj)) = (
+                            plane_depth(&camera, axes[*ring_i], x),
+                            plane_depth(&camera, axes[*ring_j], x),
+                        ) else {
+                            continue;
+                        };
+                        // Rings of radii 0.3 apart cross at least that far apart in depth (in
+                        // the middle of the screen); nearer than 0.05, either order would do.
+                        if (di - dj).abs() < 0.05 {
+                            continue;
+                        }
+                        crossings += 1;
+                        let later_is_nearer = (j > i) == (dj < di);
+                        assert!(
+                            later_is_nearer,
+                            "rings {ring_i} (depth {di:.3}, drawn {i} at {}) and {ring_j} (depth {dj:.3}, drawn {j} at {}) cross at {x:?}; {:?} {:?}",
+                            drawn[*i].depth, drawn[*j].depth, a, b
+                        );
+                    }
+                }
+            }
+        }
+        // The cube's faces: a ring (radius at least 1.3, beyond the cube's corners at 0.78) is
+        // wholly in front of the cube where it passes nearer than its centre, else behind.
+        let faces: Vec<(usize, Vec<[f64; 2]>)> = drawn
+            .iter()
+            .enumerate()
+            .filter_map(|(k, d)| match (&d.shape, d.paint.fill) {
+                (Shape::Polygon { points }, Some(_)) => Some((k, points.clone())),
+                _ => None,
+            })
+            .collect();
+        let inside = |p: [f64; 2], poly: &[[f64; 2]]| {
+            let mut sign = 0.0;
+            for k in 0..poly.len() {
+                let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
+                let c = (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]);
+                if c.abs() < 1e-9 {
+                    continue;
+                }
+                if sign == 0.0 {
+                    sign = c.signum();
+                } else if c.signum() != sign {
+                    return false;
+                }
+            }
+            true
+        };
+        for (i, ring, points) in &bands {
+            for w in points.windows(2) {
+                let mid = [0.5 * (w[0][0] + w[1][0]), 0.5 * (w[0][1] + w[1][1])];
+                let Some(depth) = plane_depth(&camera, g.rings().world_axes[*ring], mid) else {
+                    continue;
+                };
+                for (k, face) in &faces {
+                    if !inside(mid, face) {
+                        continue;
+                    }
+                    if depth < camera.distance {
+                        over_cube += 1;
+                        assert!(i > k, "ring {ring} in front of the cube (depth {depth:.3}) drawn before face {k}");
+                    } else {
+                        under_cube += 1;
+                        assert!(
+                            i < k,
+                            "ring {ring} behind the cube (depth {depth:.3}) drawn after face {k}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+    println!("{crossings} crossings, {over_cube} over, {under_cube} under");
+    assert!(crossings > 200, "{crossings} crossings looked at");
+    assert!(
+        over_cube > 50 && under_cube > 50,
+        "{over_cube} pieces over the cube, {under_cube} under"
+    );
 }
 
 mod contract {

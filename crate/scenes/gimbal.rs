@@ -21,7 +21,7 @@ use glam::{DQuat, DVec3};
 use crate::error::{finite, MathError, MathResult};
 use crate::euler::{from_euler, to_euler, EulerAngles, EulerOrder, GIMBAL_LOCK_TOLERANCE};
 use crate::interpolation::{slerp, Path};
-use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape, BACKGROUND};
+use crate::picture::{flatten, Align, Drawn, Layer, LayerKey, Paint, Rgb, Shape, BACKGROUND};
 use crate::quaternion::{components, conjugate, hamilton_product, rotate_vector};
 use crate::rotation::{elementary, rotation_axis, to_axis_angle};
 use crate::scene::{
@@ -40,6 +40,8 @@ pub const QUATERNION_TURN: f64 = 10.0 * PI / 180.0;
 
 /// Half the side of the object (a cube) in the inner ring.
 const CUBE_HALF: f64 = 0.45;
+/// The length of the cube's body axes drawn from its centre.
+const BODY_AXIS: f64 = 0.85;
 /// Half the length of the stand the outer ring turns on.
 const STAND: f64 = 2.3;
 /// The radius at which the tip of a body axis is traced for the interpolation (outside the
@@ -49,6 +51,17 @@ const TRACE_RADIUS: f64 = 2.15;
 const RING_SEGMENTS: usize = 60;
 /// Samples of each interpolation path.
 const PATH_SAMPLES: usize = 48;
+/// The depth step of the rings' shading and of the runs rings and lines are drawn in, world
+/// units along the view: consecutive pieces of one ring or line whose depths (the distance from
+/// the camera's plane, [`crate::scene::Projected::depth`]) fall in the same step are one stroke,
+/// sorted at their mean depth, and a ring's pieces in one step have one shade. Where two rings
+/// cross on screen their depths differ by at least the difference of their radii (0.3), so the
+/// nearer piece lies in a nearer step and is drawn over the farther one.
+const DEPTH_STEP: f64 = 0.3;
+/// Widths of a ring's band, its highlight and its glow at the lock, CSS pixels.
+const BAND_WIDTH: f64 = 7.0;
+const HIGHLIGHT_WIDTH: f64 = 2.0;
+const GLOW_WIDTH: f64 = 14.0;
 
 /// The colour of the Euler-angle interpolation (orange).
 pub const EULER_COLOR: Rgb = [255, 150, 60];
@@ -527,13 +540,70 @@ impl GimbalScene {
         *self = GimbalScene::default();
     }
 
-    /// The shapes of one frame on a `width` x `height` viewport (CSS pixels), sorted far to near:
-    /// the stand, the three rings with their axles, the cube with its body axes, the lost axis
-    /// near the lock, the interpolation paths while interpolating, and a legend. `emphasis` is
-    /// the renderer's text scale (1 normally, larger in a lecture hall); the legend's lines are
+    /// The shapes of one frame on a `width` x `height` viewport (CSS pixels), in drawing order
+    /// (the layers of [`GimbalScene::layers`] one after the other, each sorted far to near): the
+    /// stand, the three rings with their axles, the cube with its body axes, the lost axis near
+    /// the lock, the interpolation paths while interpolating, and a legend. `emphasis` is the
+    /// renderer's text scale (1 normally, larger in a lecture hall); the legend's lines are
     /// spaced by it so they never overlap.
     /// Errors: a viewport or emphasis that is not positive gives [`MathError::NotPositive`].
     pub fn frame(&self, width: f64, height: f64, emphasis: f64) -> MathResult<Vec<Drawn>> {
+        Ok(flatten(
+            self.layers(width, height, emphasis, &|_, _| false)?,
+        ))
+    }
+
+    /// The key of what the still layers are drawn from: the order, the interpolation's start
+    /// and end, and the camera (the renderer adds the viewport).
+    pub fn still_key(&self) -> LayerKey {
+        let c = self.camera;
+        let [i, j, k] = self.order.axes.map(|a| a as f64);
+        LayerKey::default()
+            .with_all(&[i, j, k, f64::from(u8::from(self.order.extrinsic))])
+            .with_all(&self.start())
+            .with_all(&self.end())
+            .with_all(&[c.yaw, c.pitch, c.distance, c.fov])
+    }
+
+    /// The picture as layers. While interpolating, the paths and the legends do not move: the
+    /// paths' runs on the far side of their sphere (with the labels there) are a kept layer
+    /// under everything, their runs on the near side with the legends a kept layer over
+    /// everything, and the tip marks on the near side and the lock banner a live layer on top;
+    /// the rest is the live layer between, sorted far to near. Otherwise all is one live layer.
+    /// `kept(index, key)`: whether the renderer still has layer `index` drawn with `key` (then
+    /// its shapes are left out). Errors as [`GimbalScene::frame`].
+    pub fn layers(
+        &self,
+        width: f64,
+        height: f64,
+        emphasis: f64,
+        kept: &dyn Fn(usize, LayerKey) -> bool,
+    ) -> MathResult<Vec<Layer>> {
+        let drawn = self.picture(width, height, emphasis)?;
+        if !self.interpolating {
+            return Ok(vec![Layer::live(
+                drawn.into_iter().map(|(d, _)| d).collect(),
+            )]);
+        }
+        let mut parts: [Vec<Drawn>; 4] = Default::default();
+        for (d, part) in drawn {
+            parts[part as usize].push(d);
+        }
+        let key = self.still_key();
+        let [behind, moving, over, top] = parts;
+        let keep = |index: usize, drawn: Vec<Drawn>| {
+            Layer::kept(key, if kept(index, key) { Vec::new() } else { drawn })
+        };
+        Ok(vec![
+            keep(Part::Behind as usize, behind),
+            Layer::live(moving),
+            keep(Part::Over as usize, over),
+            Layer::live(top),
+        ])
+    }
+
+    /// Every shape of the frame with the layer it belongs to, sorted far to near.
+    fn picture(&self, width: f64, height: f64, emphasis: f64) -> MathResult<Vec<(Drawn, Part)>> {
         check_viewport(width, height, 1.0)?;
         if finite("the emphasis", emphasis)? <= 0.0 {
             return Err(MathError::NotPositive {
@@ -541,47 +611,58 @@ impl GimbalScene {
             });
         }
         let line = 19.0 * emphasis;
+        let rings = self.rings();
         let mut pen = Pen {
             camera: self.camera,
             width,
             height,
-            drawn: Vec::with_capacity(1200),
+            emphasis,
+            cube: rings.frames[2],
+            drawn: Vec::with_capacity(400),
+            part: Part::Moving,
         };
-        let rings = self.rings();
         let lock = self.lock();
         let colors = rings.axes.map(axis_color);
         let letters = rings.angle_of.map(|n| ANGLE_NAMES[n]);
 
         // The stand, fixed in the world: the outer ring turns on it.
         let stand = rings.world_axes[0] * STAND;
-        pen.line(-stand, stand, shaded(colors[0], 0.8), 3.0, 20, 1e-3, false);
+        let style = Stroke::solid(shaded(colors[0], 0.8), 3.0, 1e-3);
+        pen.line(-stand, stand, style, 20, true);
         // Each ring's axle is a diameter of the ring outside it, fixed to that ring.
         for n in 1..3 {
             let half = rings.world_axes[n] * RING_RADII[n - 1];
-            pen.line(-half, half, colors[n], 3.0, 16, 1e-3, false);
+            pen.line(-half, half, Stroke::solid(colors[n], 3.0, 1e-3), 16, true);
         }
-        // The inner ring holds the cube by two spokes.
+        // The inner ring holds the cube by two spokes along a body axis, from the cube's faces
+        // (on the axis's positive side from where the cube's own axis ends, which it would
+        // otherwise hide).
         let holder = rings.references[2];
         for side in [-1.0, 1.0] {
-            let from = holder * (side * CUBE_HALF);
+            let start = if side > 0.0 { BODY_AXIS } else { CUBE_HALF };
+            let from = holder * (side * start);
             let to = holder * (side * RING_RADII[2]);
-            pen.line(from, to, lighten(colors[2], 0.25), 2.5, 6, 1e-3, false);
+            let style = Stroke::solid(lighten(colors[2], 0.25), 2.5, 1e-3);
+            pen.line(from, to, style, 6, false);
         }
 
         for n in 0..3 {
             let glow = lock == Lock::Locked && n != 1;
-            pen.ring(
+            let sorted_at = pen.ring(
                 rings.world_axes[n],
                 rings.references[n],
                 RING_RADII[n],
                 colors[n],
                 glow,
             );
-            // Beads where the next axle (or the cube's spokes) is fixed to the ring.
-            for side in [-1.0, 1.0] {
+            // Beads where the next axle (or the cube's spokes) is fixed to the ring, at the start
+            // of piece 0 and of the piece halfway round, over the ring's runs on either side.
+            let half = RING_SEGMENTS / 2;
+            for (side, pieces) in [(1.0, [RING_SEGMENTS - 1, 0]), (-1.0, [half - 1, half])] {
                 let p = pen.project(rings.references[n] * (side * RING_RADII[n]));
-                pen.drawn.push(Drawn {
-                    depth: p.depth - 3e-3,
+                let under = sorted_at[pieces[0]].min(sorted_at[pieces[1]]);
+                pen.push(Drawn {
+                    depth: p.depth.min(under) - 3e-3,
                     shape: Shape::Circle {
                         center: [p.x, p.y],
                         radius: 4.5,
@@ -590,13 +671,14 @@ impl GimbalScene {
                         .with_stroke(BACKGROUND, 0.9, 1.5),
                 });
             }
-            // The ring's angle letter, a little outside the ring, 45 degrees from its bead.
+            // The ring's angle letter, a little outside the ring, 45 degrees from its bead (the
+            // middle of the piece an eighth of the way round), over that piece's run.
             let u = rings.references[n];
             let v = rings.world_axes[n].cross(u);
             let at = (u + v).normalize_or(u) * (RING_RADII[n] + 0.16);
             let p = pen.project(at);
             pen.text(
-                p.depth - 5e-3,
+                p.depth.min(sorted_at[RING_SEGMENTS / 8]) - 5e-3,
                 [p.x, p.y],
                 letters[n],
                 17.0,
@@ -610,7 +692,8 @@ impl GimbalScene {
 
         if lock != Lock::Free {
             let n = self.lost_axis() * (RING_RADII[0] + 0.2);
-            pen.line(-n, n, ROTATION_AXIS_COLOR, 2.5, 18, 2e-3, true);
+            let style = Stroke::dashed(ROTATION_AXIS_COLOR, 2.5, 2e-3);
+            pen.line(-n, n, style, 18, true);
             let p = pen.project(n * 1.1);
             pen.text(
                 p.depth - 5e-3,
@@ -627,6 +710,7 @@ impl GimbalScene {
         }
 
         // The legend, in front of everything: which ring turns by which angle about which axis.
+        pen.part = Part::Over;
         for n in 0..3 {
             pen.text(
                 -1e6,
@@ -645,6 +729,7 @@ impl GimbalScene {
             Lock::Near => Some(("near gimbal lock", "turn about almost one axis")),
             Lock::Free => None,
         };
+        pen.part = Part::Top;
         if let Some((title, rest)) = banner {
             let detail = format!("{} and {} {rest}", letters[0], letters[2]);
             for (n, (text, size)) in [(title, 16.0), (detail.as_str(), 13.0)]
@@ -663,7 +748,7 @@ impl GimbalScene {
         }
 
         let mut drawn = pen.drawn;
-        sort_far_to_near(&mut drawn);
+        drawn.sort_by(|a, b| b.0.depth.total_cmp(&a.0.depth));
         Ok(drawn)
     }
 
@@ -677,39 +762,53 @@ impl GimbalScene {
             euler.push(rotate_vector(self.euler_orientation_at(t)?, tip)?);
             slerped.push(rotate_vector(self.slerp_at(t)?, tip)?);
         }
-        for pair in euler.windows(2) {
-            pen.line(pair[0], pair[1], EULER_COLOR, 2.5, 1, 1e-3, false);
-        }
-        for pair in slerped.windows(2) {
-            pen.line(pair[0], pair[1], SLERP_COLOR, 2.5, 1, 1e-3, true);
-        }
+        pen.trace(&euler, Stroke::solid(EULER_COLOR, 2.5, 1e-3));
+        pen.trace(&slerped, Stroke::dashed(SLERP_COLOR, 2.5, 1e-3));
+        // The ends' labels, still too, over the paths on their side of the sphere.
         for (p, text) in [(euler[0], "t=0"), (euler[PATH_SAMPLES], "t=1")] {
             let s = pen.project(p * 1.09);
-            pen.text(
-                s.depth - 5e-3,
-                [s.x, s.y],
-                text,
-                13.0,
-                EULER_COLOR,
-                Align::Center,
-            );
+            let part = if pen.seen(p) {
+                Part::Over
+            } else {
+                Part::Behind
+            };
+            pen.in_part(part, |pen| {
+                pen.text(-1e5, [s.x, s.y], text, 13.0, EULER_COLOR, Align::Center)
+            });
         }
         // The slerped object: a dashed wire cube and its traced tip.
         let qs = self.slerp_at(self.t)?;
         pen.wire_cube(qs, SLERP_COLOR);
         let slerp_tip = rotate_vector(qs, tip)?;
-        pen.line(DVec3::ZERO, slerp_tip, SLERP_COLOR, 2.0, 6, 1e-3, true);
+        pen.line(
+            DVec3::ZERO,
+            slerp_tip,
+            Stroke::dashed(SLERP_COLOR, 2.0, 1e-3),
+            6,
+            true,
+        );
         let euler_tip = rotate_vector(q, tip)?;
-        pen.line(DVec3::ZERO, euler_tip, EULER_COLOR, 2.0, 6, 1e-3, false);
+        pen.line(
+            DVec3::ZERO,
+            euler_tip,
+            Stroke::solid(EULER_COLOR, 2.0, 1e-3),
+            6,
+            true,
+        );
+        // The tips' marks: on the near side of the paths' sphere over everything (the paths
+        // too), on the far side sorted with the rest.
         for (p, color) in [(euler_tip, EULER_COLOR), (slerp_tip, SLERP_COLOR)] {
             let s = pen.project(p);
-            pen.drawn.push(Drawn {
-                depth: s.depth - 4e-3,
-                shape: Shape::Circle {
-                    center: [s.x, s.y],
-                    radius: 5.0,
-                },
-                paint: Paint::fill(color, 1.0).with_stroke(BACKGROUND, 1.0, 1.5),
+            let part = if pen.seen(p) { Part::Top } else { Part::Moving };
+            pen.in_part(part, |pen| {
+                pen.push(Drawn {
+                    depth: s.depth - 4e-3,
+                    shape: Shape::Circle {
+                        center: [s.x, s.y],
+                        radius: 5.0,
+                    },
+                    paint: Paint::fill(color, 1.0).with_stroke(BACKGROUND, 1.0, 1.5),
+                })
             });
         }
         let right = pen.width - 12.0;
@@ -725,14 +824,16 @@ impl GimbalScene {
         .into_iter()
         .enumerate()
         {
-            pen.text(
-                -1e6,
-                [right, 0.95 * line + line * n as f64],
-                &text,
-                13.0,
-                color,
-                Align::Right,
-            );
+            pen.in_part(Part::Over, |pen| {
+                pen.text(
+                    -1e6,
+                    [right, 0.95 * line + line * n as f64],
+                    &text,
+                    13.0,
+                    color,
+                    Align::Right,
+                )
+            });
         }
         Ok(())
     }
@@ -945,6 +1046,14 @@ impl crate::scenes::Scene for GimbalScene {
         GimbalScene::frame(self, view.width, view.height, view.emphasis)
     }
 
+    fn layers(
+        &self,
+        view: &crate::picture::Viewport,
+        kept: &dyn Fn(usize, LayerKey) -> bool,
+    ) -> MathResult<Vec<Layer>> {
+        GimbalScene::layers(self, view.width, view.height, view.emphasis, kept)
+    }
+
     fn camera_mut(&mut self) -> Option<&mut Camera> {
         Some(&mut self.camera)
     }
@@ -955,7 +1064,110 @@ struct Pen {
     camera: Camera,
     width: f64,
     height: f64,
-    drawn: Vec<Drawn>,
+    /// The renderer's scale of line widths (a ring's band reaches this much farther).
+    emphasis: f64,
+    /// The orientation of the cube, where lines through it are cut.
+    cube: DQuat,
+    /// The shapes so far, each with the layer it goes in.
+    drawn: Vec<(Drawn, Part)>,
+    /// The layer of the shapes pushed now.
+    part: Part,
+}
+
+/// The layers of the picture while interpolating, in drawing order (see
+/// [`GimbalScene::layers`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Part {
+    /// Still: the paths' runs on the far side of their sphere, under everything.
+    Behind = 0,
+    /// What moves with t, sorted far to near.
+    Moving = 1,
+    /// Still: the paths' runs on the near side and the legends, over everything.
+    Over = 2,
+    /// The tip marks on the near side and the lock banner.
+    Top = 3,
+}
+
+/// How a line is painted: colour, width (CSS pixels), dashed or not, and how far it is pulled
+/// forward in the depth order (world units).
+#[derive(Debug, Clone, Copy)]
+struct Stroke {
+    color: Rgb,
+    width: f64,
+    dashed: bool,
+    bias: f64,
+}
+
+impl Stroke {
+    const fn solid(color: Rgb, width: f64, bias: f64) -> Stroke {
+        Stroke {
+            color,
+            width,
+            dashed: false,
+            bias,
+        }
+    }
+
+    const fn dashed(color: Rgb, width: f64, bias: f64) -> Stroke {
+        Stroke {
+            dashed: true,
+            ..Stroke::solid(color, width, bias)
+        }
+    }
+
+    fn drawn(self, depth: f64, points: Vec<[f64; 2]>) -> Drawn {
+        let mut paint = Paint::stroke(self.color, self.width);
+        if self.dashed {
+            paint = paint.dashed();
+        }
+        Drawn {
+            depth: depth - self.bias,
+            shape: Shape::Polyline { points },
+            paint,
+        }
+    }
+}
+
+/// A run of a line being drawn: its screen points, the sum and number of its pieces' depths,
+/// and its depth step (none for the part inside the cube, which joins no other piece).
+struct LineRun {
+    points: Vec<[f64; 2]>,
+    depths: f64,
+    pieces: usize,
+    step: Option<i64>,
+}
+
+/// The depth step ([`DEPTH_STEP`]) of a depth.
+fn depth_step(depth: f64) -> i64 {
+    (depth / DEPTH_STEP).floor() as i64
+}
+
+/// The parameters `(t0, t1)` within [0, 1] between which `from + t (to - from)` lies inside the
+/// cube turned by `q` (the slab test in the cube's own frame), if it passes through it.
+fn cube_span(q: DQuat, from: DVec3, to: DVec3) -> Option<(f64, f64)> {
+    let back = |p: DVec3| rotate_vector(conjugate(q), p).unwrap_or(p);
+    let (a, d) = (back(from), back(to - from));
+    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    for i in 0..3 {
+        if d[i].abs() < 1e-12 {
+            if a[i].abs() > CUBE_HALF {
+                return None;
+            }
+        } else {
+            let (u, v) = ((-CUBE_HALF - a[i]) / d[i], (CUBE_HALF - a[i]) / d[i]);
+            t0 = t0.max(u.min(v));
+            t1 = t1.min(u.max(v));
+        }
+    }
+    (t1 > t0).then_some((t0, t1))
+}
+
+/// `from` moved towards `to` by `reach` (at most all the way), in screen coordinates.
+fn toward(from: [f64; 2], to: [f64; 2], reach: f64) -> [f64; 2] {
+    let (dx, dy) = (to[0] - from[0], to[1] - from[1]);
+    let length = dx.hypot(dy);
+    let k = if length > reach { reach / length } else { 1.0 };
+    [from[0] + k * dx, from[1] + k * dy]
 }
 
 const FACES: [([usize; 4], Rgb); 6] = [
@@ -979,87 +1191,229 @@ fn corner(index: usize) -> DVec3 {
 }
 
 impl Pen {
+    fn push(&mut self, d: Drawn) {
+        self.drawn.push((d, self.part));
+    }
+
+    /// Pushes what `draw` pushes in layer `part`.
+    fn in_part(&mut self, part: Part, draw: impl FnOnce(&mut Pen)) {
+        let before = self.part;
+        self.part = part;
+        draw(self);
+        self.part = before;
+    }
+
     fn project(&self, p: DVec3) -> crate::scene::Projected {
         self.camera.project(p, self.width, self.height)
     }
 
-    /// A straight 3D line cut into `pieces`, each sorted on its own; `bias` pulls it forward.
-    #[allow(clippy::too_many_arguments)]
-    fn line(
-        &mut self,
-        from: DVec3,
-        to: DVec3,
-        color: Rgb,
-        width: f64,
-        pieces: usize,
-        bias: f64,
-        dashed: bool,
-    ) {
-        for piece in 0..pieces {
-            let a = from.lerp(to, piece as f64 / pieces as f64);
-            let b = from.lerp(to, (piece + 1) as f64 / pieces as f64);
-            let (pa, pb) = (self.project(a), self.project(b));
-            let mut d = Drawn::line(
-                0.5 * (pa.depth + pb.depth) - bias,
-                [pa.x, pa.y],
-                [pb.x, pb.y],
-                color,
-                width,
-            );
-            if dashed {
-                d.paint = d.paint.dashed();
+    /// A straight 3D line cut into `pieces`, drawn in runs: consecutive pieces in the same depth
+    /// step ([`DEPTH_STEP`]) are one stroke, sorted at their mean depth. A line `through_cube` is
+    /// first cut where it enters and leaves the cube: the part inside is a piece of its own, so
+    /// the faces in front cover it and the faces behind do not.
+    fn line(&mut self, from: DVec3, to: DVec3, style: Stroke, pieces: usize, through_cube: bool) {
+        let mut cuts: Vec<(f64, f64, bool)> = Vec::with_capacity(pieces + 2);
+        let split = |t0: f64, t1: f64, cuts: &mut Vec<(f64, f64, bool)>| {
+            let k = ((pieces as f64 * (t1 - t0)).round() as usize).max(1);
+            for i in 0..k {
+                let at = |i: usize| t0 + (t1 - t0) * i as f64 / k as f64;
+                cuts.push((at(i), at(i + 1), false));
             }
-            self.drawn.push(d);
+        };
+        let span = if through_cube {
+            cube_span(self.cube, from, to)
+        } else {
+            None
+        };
+        match span {
+            Some((t0, t1)) => {
+                if t0 > 1e-9 {
+                    split(0.0, t0, &mut cuts);
+                }
+                cuts.push((t0, t1, true));
+                if t1 < 1.0 - 1e-9 {
+                    split(t1, 1.0, &mut cuts);
+                }
+            }
+            None => split(0.0, 1.0, &mut cuts),
         }
+        let mut run: Option<LineRun> = None;
+        for (t0, t1, alone) in cuts {
+            let (pa, pb) = (
+                self.project(from.lerp(to, t0)),
+                self.project(from.lerp(to, t1)),
+            );
+            let depth = 0.5 * (pa.depth + pb.depth);
+            let step = (!alone).then(|| depth_step(depth));
+            match run.as_mut() {
+                Some(r) if step.is_some() && r.step == step => {
+                    r.points.push([pb.x, pb.y]);
+                    r.depths += depth;
+                    r.pieces += 1;
+                }
+                _ => {
+                    if let Some(r) = run.take() {
+                        self.push(style.drawn(r.depths / r.pieces as f64, r.points));
+                    }
+                    run = Some(LineRun {
+                        points: vec![[pa.x, pa.y], [pb.x, pb.y]],
+                        depths: depth,
+                        pieces: 1,
+                        step,
+                    });
+                }
+            }
+        }
+        if let Some(r) = run {
+            self.push(style.drawn(r.depths / r.pieces as f64, r.points));
+        }
+    }
+
+    /// A path through `points` on the sphere of radius [`TRACE_RADIUS`], in runs on the side of
+    /// the sphere the camera sees and on the side it does not. Everything else but the stand's
+    /// ends and a few labels lies inside that sphere, so a run on the near side goes over all of
+    /// it ([`Part::Over`], sorted at its nearest piece) and a run on the far side under all of
+    /// it ([`Part::Behind`], at its farthest).
+    fn trace(&mut self, points: &[DVec3], style: Stroke) {
+        // The current run: its points, whether it is on the near side, its depth.
+        let mut run: Option<(Vec<[f64; 2]>, bool, f64)> = None;
+        let side = |near: bool| if near { Part::Over } else { Part::Behind };
+        for pair in points.windows(2) {
+            let (pa, pb) = (self.project(pair[0]), self.project(pair[1]));
+            let depth = 0.5 * (pa.depth + pb.depth);
+            let near = self.seen(0.5 * (pair[0] + pair[1]));
+            match run.as_mut() {
+                Some((points, was, d)) if *was == near => {
+                    points.push([pb.x, pb.y]);
+                    *d = if near { d.min(depth) } else { d.max(depth) };
+                }
+                _ => {
+                    if let Some((points, was, d)) = run.take() {
+                        self.in_part(side(was), |pen| pen.push(style.drawn(d, points)));
+                    }
+                    run = Some((vec![[pa.x, pa.y], [pb.x, pb.y]], near, depth));
+                }
+            }
+        }
+        if let Some((points, was, d)) = run {
+            self.in_part(side(was), |pen| pen.push(style.drawn(d, points)));
+        }
+    }
+
+    /// Whether `p` lies on the side of its sphere about the origin that the camera sees: in view
+    /// coordinates `z d > |p|^2` for the camera distance `d` (the tangent cone from the eye
+    /// touches the sphere at `z = |p|^2 / d`).
+    fn seen(&self, p: DVec3) -> bool {
+        self.camera.to_view(p).z * self.camera.distance > p.length_squared()
     }
 
     /// A text with a dark outline, readable over lines and faces.
     fn text(&mut self, depth: f64, at: [f64; 2], text: &str, size: f64, color: Rgb, align: Align) {
         let mut d = Drawn::text(depth, at, text, size, lighten(color, 0.35), align);
         d.paint = d.paint.with_stroke(BACKGROUND, 1.0, 4.0);
-        self.drawn.push(d);
+        self.push(d);
     }
 
-    /// A ring of `radius` about `axis`: a thick tube-like band (a dark stroke shaded by how near
-    /// it is, with a light highlight on top), optionally with a yellow glow beneath.
-    fn ring(&mut self, axis: DVec3, reference: DVec3, radius: f64, color: Rgb, glow: bool) {
-        let u = reference;
-        let v = axis.cross(u);
-        let point = |s: usize| {
-            let phi = TAU * s as f64 / RING_SEGMENTS as f64;
-            (u * phi.cos() + v * phi.sin()) * radius
-        };
-        for s in 0..RING_SEGMENTS {
-            let (a, b) = (point(s), point(s + 1));
-            let (pa, pb) = (self.project(a), self.project(b));
-            let depth = 0.5 * (pa.depth + pb.depth);
-            let nearness = (self.camera.to_view(0.5 * (a + b)).z / radius).clamp(-1.0, 1.0);
-            let light = 0.5 + 0.25 * (nearness + 1.0);
-            let points = vec![[pa.x, pa.y], [pb.x, pb.y]];
+    /// A ring of `radius` about `axis`, starting at `reference`: a thick tube-like band (a dark
+    /// stroke shaded by how near it is, `0.5 + 0.25 (z / radius + 1)` for the view depth `z` in
+    /// the middle of its depth step, with a light highlight on top), optionally with a yellow
+    /// glow beneath. Its [`RING_SEGMENTS`] pieces are drawn in runs: consecutive pieces in the
+    /// same depth step ([`DEPTH_STEP`]) are one band, one highlight (and one glow) stroke,
+    /// sorted at the run's mean depth. Returns the depth each piece is sorted at.
+    fn ring(
+        &mut self,
+        axis: DVec3,
+        reference: DVec3,
+        radius: f64,
+        color: Rgb,
+        glow: bool,
+    ) -> [f64; RING_SEGMENTS] {
+        const N: usize = RING_SEGMENTS;
+        let (u, v) = (reference, axis.cross(reference));
+        let screen: Vec<crate::scene::Projected> = (0..N)
+            .map(|s| {
+                let phi = TAU * s as f64 / N as f64;
+                self.project((u * phi.cos() + v * phi.sin()) * radius)
+            })
+            .collect();
+        let xy = |s: usize| [screen[s % N].x, screen[s % N].y];
+        let depth: Vec<f64> = (0..N)
+            .map(|s| 0.5 * (screen[s].depth + screen[(s + 1) % N].depth))
+            .collect();
+        let steps: Vec<i64> = depth.iter().map(|d| depth_step(*d)).collect();
+        // The runs as (first piece, number of pieces), starting where the step changes (a ring
+        // all in one step is one closed run).
+        let mut runs: Vec<(usize, usize)> = Vec::new();
+        match (0..N).find(|&s| steps[s] != steps[(s + N - 1) % N]) {
+            None => runs.push((0, N)),
+            Some(start) => {
+                let mut first = 0;
+                for k in 1..=N {
+                    if k == N || steps[(start + k) % N] != steps[(start + first) % N] {
+                        runs.push(((start + first) % N, k - first));
+                        first = k;
+                    }
+                }
+            }
+        }
+        let means: Vec<f64> = runs
+            .iter()
+            .map(|&(first, len)| (0..len).map(|k| depth[(first + k) % N]).sum::<f64>() / len as f64)
+            .collect();
+        // How far the band's square end reaches past the end of its run, over the neighbour's
+        // highlight: a highlight is drawn that much farther where its neighbour lies behind.
+        let reach = 0.5 * BAND_WIDTH * self.emphasis;
+        let mut sorted_at = [0.0; N];
+        for (r, &(first, len)) in runs.iter().enumerate() {
+            let d = means[r];
+            for k in 0..len {
+                sorted_at[(first + k) % N] = d;
+            }
+            let closed = len == N;
+            let shape = |points: Vec<[f64; 2]>| {
+                if closed {
+                    Shape::Polygon { points }
+                } else {
+                    Shape::Polyline { points }
+                }
+            };
+            let points: Vec<[f64; 2]> = (0..len + usize::from(!closed))
+                .map(|k| xy(first + k))
+                .collect();
+            let z = self.camera.distance - (steps[first] as f64 + 0.5) * DEPTH_STEP;
+            let nearness = (z / radius).clamp(-1.0, 1.0);
+            let band = shaded(color, 0.5 + 0.25 * (nearness + 1.0));
             if glow {
-                // Far behind its own ring, so no glow piece covers a neighbouring ring piece.
-                self.drawn.push(Drawn {
-                    depth: depth + 0.3,
-                    shape: Shape::Polyline {
-                        points: points.clone(),
-                    },
-                    paint: Paint::stroke(shaded(ROTATION_AXIS_COLOR, 0.7), 14.0),
+                // Far behind its own ring, so no glow covers a neighbouring piece of the ring.
+                self.push(Drawn {
+                    depth: d + 0.3,
+                    shape: shape(points.clone()),
+                    paint: Paint::stroke(shaded(ROTATION_AXIS_COLOR, 0.7), GLOW_WIDTH),
                 });
             }
-            self.drawn.push(Drawn {
-                depth,
-                shape: Shape::Polyline {
-                    points: points.clone(),
-                },
-                paint: Paint::stroke(shaded(color, light), 7.0),
+            let mut highlight = points.clone();
+            if !closed {
+                let (before, after) = (runs.len() - 1, 1);
+                if means[(r + before) % runs.len()] > d {
+                    highlight.insert(0, toward(xy(first), xy(first + N - 1), reach));
+                }
+                if means[(r + after) % runs.len()] > d {
+                    highlight.push(toward(xy(first + len), xy(first + len + 1), reach));
+                }
+            }
+            self.push(Drawn {
+                depth: d,
+                shape: shape(points),
+                paint: Paint::stroke(band, BAND_WIDTH),
             });
-            // Ahead of its neighbours, so the highlight runs unbroken along the ring.
-            self.drawn.push(Drawn {
-                depth: depth - 0.02,
-                shape: Shape::Polyline { points },
-                paint: Paint::stroke(lighten(shaded(color, light), 0.4), 2.0),
+            // At the same depth, so it comes right after its band.
+            self.push(Drawn {
+                depth: d,
+                shape: shape(highlight),
+                paint: Paint::stroke(lighten(band, 0.4), HIGHLIGHT_WIDTH),
             });
         }
+        sorted_at
     }
 
     /// The object: a cube turned by `q`, faces shaded and back faces dimmed (as the cube scene
@@ -1087,7 +1441,7 @@ impl Pen {
                 .map(|p| self.project(*p))
                 .map(|p| [p.x, p.y])
                 .collect();
-            self.drawn.push(Drawn {
+            self.push(Drawn {
                 depth: self.camera.distance - centre.z,
                 shape: Shape::Polygon { points },
                 paint: Paint::fill(shaded(color, light), alpha).with_stroke(
@@ -1099,15 +1453,8 @@ impl Pen {
         }
         for (axis, text) in ["x", "y", "z"].into_iter().enumerate() {
             let color = axis_color(axis);
-            self.line(
-                DVec3::ZERO,
-                turn(unit(axis) * 0.85),
-                color,
-                2.5,
-                8,
-                2e-3,
-                false,
-            );
+            let style = Stroke::solid(color, 2.5, 2e-3);
+            self.line(DVec3::ZERO, turn(unit(axis) * BODY_AXIS), style, 2, true);
             let p = self.project(turn(unit(axis) * 0.97));
             self.text(p.depth - 5e-3, [p.x, p.y], text, 13.0, color, Align::Center);
         }
@@ -1120,7 +1467,7 @@ impl Pen {
                 if i & bit == 0 {
                     let a = rotate_vector(q, corner(i)).unwrap_or(DVec3::ZERO);
                     let b = rotate_vector(q, corner(i | bit)).unwrap_or(DVec3::ZERO);
-                    self.line(a, b, color, 1.6, 2, 3e-3, true);
+                    self.line(a, b, Stroke::dashed(color, 1.6, 3e-3), 2, false);
                 }
             }
         }
