@@ -54,9 +54,10 @@ const PATH_SAMPLES: usize = 48;
 /// The depth step of the rings' shading and of the runs rings and lines are drawn in, world
 /// units along the view: consecutive pieces of one ring or line whose depths (the distance from
 /// the camera's plane, [`crate::scene::Projected::depth`]) fall in the same step are one stroke,
-/// sorted at their mean depth, and a ring's pieces in one step have one shade. Where two rings
-/// cross on screen their depths differ by at least the difference of their radii (0.3), so the
-/// nearer piece lies in a nearer step and is drawn over the farther one.
+/// sorted at their mean depth, and a ring's pieces in one step have one shade (a shade step of
+/// at most 4 % of the ring's colour). Where two rings cross on screen their depths differ by
+/// about the difference of their radii (0.3) or more, so the nearer piece lies in a nearer step
+/// and is drawn over the farther one (a test checks this at some 800 crossings of random poses).
 const DEPTH_STEP: f64 = 0.3;
 /// Widths of a ring's band, its highlight and its glow at the lock, CSS pixels.
 const BAND_WIDTH: f64 = 7.0;
