@@ -54,8 +54,8 @@ const PATH_SAMPLES: usize = 48;
 /// The depth step of the rings' shading and of the runs rings and lines are drawn in, world
 /// units along the view: consecutive pieces of one ring or line whose depths (the distance from
 /// the camera's plane, [`crate::scene::Projected::depth`]) fall in the same step are one stroke,
-/// sorted at their mean depth, and a ring's pieces in one step have one shade (a shade step of
-/// at most 4 % of the ring's colour). Where two rings cross on screen their depths differ by
+/// sorted at their mean depth, and a ring's pieces in one step have one shade (steps of 4 to 6 %
+/// of the ring's colour, outer to inner). Where two rings cross on screen their depths differ by
 /// about the difference of their radii (0.3) or more, so the nearer piece lies in a nearer step
 /// and is drawn over the farther one (a test checks this at some 800 crossings of random poses).
 const DEPTH_STEP: f64 = 0.3;
