@@ -69,13 +69,17 @@ describe('every scene', () => {
         assert.equal(stats.width, Math.round(stats.cssWidth * stats.dpr), `${id}: canvas backing width`);
         const file = await screenshot(page, id);
         // Warm up past the JIT's tiering and one full cycle of every animation (axis-angle's θ
-        // runs 0 to 4π in about 760 frames, and the buffers of its swept arc are largest at the
-        // end of it), then time frames (update + draw) of this scene.
+        // runs 0 to 4π in about 760 frames), then time frames (update + draw) of this scene.
         await timeFrames(page, 20);
         const before = await page.evaluate(() => window.__qp.memoryBytes());
         const times = await timeFrames(page, 60); // 3000 frames
+        const middle = await page.evaluate(() => window.__qp.memoryBytes());
+        await timeFrames(page, 60); // 3000 more
         const afterBytes = await page.evaluate(() => window.__qp.memoryBytes());
-        assert.equal(afterBytes, before, `${id}: WASM memory grew from ${before} to ${afterBytes} bytes over 3000 frames`);
+        // The allocator may reach its high-water mark once, a page (64 KiB) more, at a moment
+        // that depends on the page's own loop; a leak grows on: flat over the second 3000.
+        assert.ok(middle - before <= 65_536, `${id}: WASM memory grew from ${before} to ${middle} bytes over 3000 frames`);
+        assert.equal(afterBytes, middle, `${id}: WASM memory grew from ${middle} to ${afterBytes} bytes over 3000 more frames (a leak)`);
         report[id] = { median_ms: percentile(times, 0.5), p95_ms: percentile(times, 0.95), screenshot: path.relative(repoDir, file) };
         await assertNoProblems(page, problems, `#${id}`);
       } finally {
