@@ -7,6 +7,7 @@
 import { defineScene, param, control, ORBIT_PER_PIXEL } from '../lib/scene-kit.js';
 import { errorText, isFocused } from '../lib/dom.js';
 import { slider } from '../lib/fields.js';
+import { AXIS_ANGLE_ENTRIES, ROTATION_ENTRIES } from './axis-angle.parts.js';
 
 const TAU = 2 * Math.PI;
 /** Any finite value is accepted by the link; the core refuses what it cannot use. */
@@ -53,27 +54,6 @@ function angleSlider(kit) {
   };
 }
 
-/**
- * The lecture's two matrices, symbolic, entry by entry (row by row, 4×4). The signs inside an
- * entry are set tight (`{-}`: no space around them), so the entries stay narrow.
- */
-const tight = (entry) => entry.replace(/ ?([+-]) ?/g, '{$1}');
-const AXIS_ANGLE_ENTRIES = [
-  ['x^2(1-c) + c', 'xy(1-c) - zs', 'xz(1-c) + ys', '0'],
-  ['xy(1-c) + zs', 'y^2(1-c) + c', 'yz(1-c) - xs', '0'],
-  ['xz(1-c) - ys', 'yz(1-c) + xs', 'z^2(1-c) + c', '0'],
-  ['0', '0', '0', '1'],
-]
-  .flat()
-  .map(tight);
-const ROTATION_ENTRIES = [
-  ['1 - 2y^2 - 2z^2', '2xy - 2wz', '2xz + 2wy', '0'],
-  ['2xy + 2wz', '1 - 2x^2 - 2z^2', '2yz - 2wx', '0'],
-  ['2xz - 2wy', '2yz + 2wx', '1 - 2x^2 - 2y^2', '0'],
-  ['0', '0', '0', '1'],
-]
-  .flat()
-  .map(tight);
 /** Decimals of the matrices' entries (at most; fewer when the settings say so). */
 const MATRIX_DIGITS = 3;
 /** An entry counts as changed when it moved by more than this (rounding noise stays quiet). */

@@ -8,22 +8,10 @@ import { defineScene, param } from '../lib/scene-kit.js';
 import { el, errorText, setText, isFocused } from '../lib/dom.js';
 import { readoutRow } from '../lib/layout.js';
 import { renderFormula } from '../lib/formula.js';
+import { PRESETS, DECIMALS, ROWS } from './calculator.parts.js';
 
 /** This scene's WebAssembly module (started by the shell before it mounts the scene). */
 const core = coreOf('calculator');
-
-const PRESETS = [
-  ['Product (5.10)', '(1 + 2i + 3j + 4k)(5 + 6i + 7j + 8k)'],
-  ['p q and q p', 'a = p q\nb = q p\na - b'],
-  ['Complex quotient', '(1 + 2i)/(3 + 4i)'],
-  ['Inverse', 'inv(1 + 2i + 3j + 4k)'],
-  ['Rotate a point', 'r = rot(0, 0, 1, rad(90))\nrotate(r, 1, 0, 0)'],
-  ['Halfway slerp', 'slerp(1, rot(0, 0, 1, pi/2), 0.5)'],
-  ['e^(iπ)', 'exp(i pi)'],
-  ['Bad input', '1 + * 2'],
-];
-const DECIMALS = ['0', '1', '2', '3', '4', '5', '6', '8', '10', '12'];
-const ROWS = ['result', 'kind', '(w, x, y, z)', '(x, y, z, w)', 'axis-angle', 'p', 'q'];
 
 /** A value as [w, x, y, z] (a vector as the pure quaternion). */
 const asQuaternion = ({ kind, value: v }) => (kind === 'quaternion' ? v : kind === 'complex' ? [v[0], v[1], 0, 0] : kind === 'real' ? [v[0], 0, 0, 0] : [0, ...v]);
