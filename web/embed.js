@@ -11,7 +11,8 @@
 //   { type: 'quat-playground:state', id, scene, state, link, messages }
 // and posts { type: 'quat-playground:ready', scene } to them when it has started, and
 // { type: 'quat-playground:resize', height } (CSS pixels) whenever the height of its content
-// changes, so that the host can size the frame. Every other message is ignored.
+// changes, so that the host can size the frame. Every other message is ignored, except
+// reveal.js's 'slide:start' and 'slide:stop' from the parent window (lib/deck.js).
 //
 // `compact=1` shows the picture, the formula and the controls only (no intro, share buttons,
 // presets or readout list). If the core cannot load, the frame says why and how to fix it
@@ -26,6 +27,11 @@ import { parseOrigins, controlMessage, statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
 import { formulasTypeset } from './lib/formula.js';
 import { startOffline } from './lib/offline.js';
+import { followDeck } from './lib/deck.js';
+
+// On a reveal.js slide: pause while the slide is away, PageUp/PageDown page the deck
+// (lib/deck.js; README, "In a reveal.js deck"). Before anything awaits, so no message is missed.
+followDeck(parseOrigins(new URLSearchParams(location.search).get('origins')).origins);
 
 const root = document.getElementById('scene-root');
 const status = document.getElementById('app-status');

@@ -52,6 +52,26 @@ export function fitCanvas(box, canvas, onResize) {
 /** Whether the user asked the system for reduced motion (then nothing plays by itself). */
 export const prefersReducedMotion = () => window.matchMedia('(prefers-reduced-motion: reduce)').matches;
 
+/** Every animation loop of the page, each as its `resume` (for `holdFrames`). */
+const loops = new Set();
+let held = false;
+
+/**
+ * Suspends (`true`) or resumes (`false`) every animation loop of the page without pausing it:
+ * a playing loop stays playing (its Play button, the scene's `play` and its link do not change)
+ * but draws no frame while held, and goes on from where it was when released (its first frame
+ * after has dt = 0). For a frame whose slide a deck has left (lib/deck.js).
+ * @param {boolean} on
+ */
+export function holdFrames(on) {
+  if (held === on) return;
+  held = on;
+  if (!held) for (const resume of loops) resume();
+}
+
+/** Whether `holdFrames(true)` holds the page's animation loops. */
+export const framesHeld = () => held;
+
 /**
  * An animation loop: `step(dt)` once per frame while playing (dt in seconds, at most 0.1).
  * Starts paused when the user prefers reduced motion. `onError(message)` stops the loop.
@@ -65,7 +85,7 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
   let last = null;
   function tick(time) {
     rafId = 0;
-    if (!playing) return;
+    if (!playing || held) return;
     const dt = last === null ? 0 : Math.min(Math.max((time - last) / 1000, 0), 0.1);
     last = time;
     try {
@@ -77,6 +97,12 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
     }
     rafId = requestAnimationFrame(tick);
   }
+  const resume = () => {
+    if (!playing || rafId) return;
+    last = null;
+    rafId = requestAnimationFrame(tick);
+  };
+  loops.add(resume);
   const onMotion = (e) => e.matches && loop.pause();
   reducedMotion.addEventListener('change', onMotion);
   const loop = {
@@ -87,7 +113,7 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
       if (playing) return;
       playing = true;
       last = null;
-      rafId = requestAnimationFrame(tick);
+      if (!held) rafId = requestAnimationFrame(tick);
       onChange(true);
     },
     pause() {
@@ -103,6 +129,7 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
     },
     destroy() {
       loop.pause();
+      loops.delete(resume);
       reducedMotion.removeEventListener('change', onMotion);
     },
   };

@@ -1,0 +1,85 @@
+// An embedded frame on a reveal.js slide (README, "In a reveal.js deck"). reveal.js posts the
+// strings 'slide:start' and 'slide:stop' (to '*') to every iframe of a slide it shows or
+// leaves (its slidecontent.js, "Generic postMessage API"); its own postMessage API runs the
+// method named in a JSON string, `'{"method":"next"}'`, posted to the deck's window.
+// - 'slide:stop' holds the page's animation loops (no frame is drawn while the slide is away)
+//   and 'slide:start' releases them; nothing else changes (the scene's state, Play, its link).
+//   Only from `window.parent`: the one window that can hide the frame anyway.
+// - PageUp/PageDown (a clicker's keys) in the focused frame page the deck, posted to the
+//   parent at an exact origin of the allow-list (`origins=`, lib/messages.js); the frame then
+//   does not also page itself. Arrow keys stay with the scene's controls.
+import { holdFrames } from './canvas.js';
+
+/** The keys a deck pages with, and reveal.js's method for each (its keyboard.js: PageUp is prev). */
+export const DECK_KEYS = { PageDown: 'next', PageUp: 'prev' };
+
+/** Text boxes keep every key (reveal.js leaves focused inputs alone too). */
+const TEXT = 'input:not([type="range"]):not([type="checkbox"]):not([type="radio"]):not([type="button"]), textarea, select, [contenteditable]';
+
+/**
+ * What a `message` event means to a frame on a slide: 'start', 'stop', or null (anything
+ * else, or sent by any window other than the frame's parent, or when not framed at all).
+ * @param {{ source: any, data: any }} event
+ * @param {Window} win the frame's own window
+ */
+export function deckMessage(event, win = window) {
+  if (win.parent === win || event.source !== win.parent) return null;
+  if (event.data === 'slide:start') return 'start';
+  if (event.data === 'slide:stop') return 'stop';
+  return null;
+}
+
+/**
+ * Where to post the deck's keys: the parent's origin if the browser tells it
+ * (`location.ancestorOrigins`) and it is on the allow-list, else every origin of the list (the
+ * browser delivers to the one that matches the parent, if any). None when not framed or when
+ * the list is empty or does not hold the parent's origin: the keys then stay with the frame.
+ * @param {string[]} origins
+ * @param {Window} win
+ */
+export function deckTargets(origins, win = window) {
+  if (win.parent === win || !origins.length) return [];
+  const parent = win.location.ancestorOrigins?.[0];
+  if (parent === undefined) return [...origins];
+  return origins.includes(parent) ? [parent] : [];
+}
+
+/**
+ * The reveal.js API call (a JSON string) for a key event in the frame, or null for a key that
+ * is not a deck's, has Ctrl or Meta held, was already handled, or is typed in a text box.
+ * Alt pages past the fragments, as in reveal.js.
+ * @param {KeyboardEvent} event
+ */
+export function deckCall(event) {
+  const method = Object.hasOwn(DECK_KEYS, event.key) ? DECK_KEYS[event.key] : null;
+  if (!method || event.defaultPrevented || event.ctrlKey || event.metaKey) return null;
+  if (event.target instanceof Element && event.target.closest(TEXT)) return null;
+  return JSON.stringify(event.altKey ? { method, args: [{ skipFragments: true }] } : { method });
+}
+
+/**
+ * Makes this page follow a reveal.js deck it is framed in. Call before anything awaits, so that
+ * a 'slide:stop' posted while the page starts is not missed. Returns a remover.
+ * @param {string[]} origins the allow-list of `origins=` (parseOrigins)
+ * @param {Window} [win]
+ */
+export function followDeck(origins, win = window) {
+  const onMessage = (event) => {
+    const what = deckMessage(event, win);
+    if (what) holdFrames(what === 'stop');
+  };
+  // Bubbling, on the window: a handler of the page that takes a key first (preventDefault) keeps it.
+  const onKey = (event) => {
+    const call = deckCall(event);
+    const targets = call ? deckTargets(origins, win) : [];
+    if (!targets.length) return;
+    event.preventDefault();
+    for (const origin of targets) win.parent.postMessage(call, origin);
+  };
+  win.addEventListener('message', onMessage);
+  win.addEventListener('keydown', onKey);
+  return () => {
+    win.removeEventListener('message', onMessage);
+    win.removeEventListener('keydown', onKey);
+  };
+}
