@@ -4,7 +4,8 @@
 // posts slide:stop) and goes on when it is back (slide:start), with its state and link
 // unchanged; PageDown and PageUp in the focused frame page the deck and do not scroll the
 // frame, while an arrow key stays with the picture; after reveal.js unloads a lazy frame
-// (data-src) and loads it again, its state is its link's. One browser, one page.
+// (data-src) and loads it again, its state is its link's; a frame without the deck's origin on
+// its allow-list posts nothing (PageDown scrolls the frame). One browser, one page.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -86,6 +87,14 @@ async function sceneFrame(id) {
 }
 
 const slideIndex = () => page.evaluate(() => Reveal.getIndices().h);
+/** Waits (2 s at most) for the deck to show slide `h` (from 0); fails saying where it is. */
+async function waitForSlide(h, why) {
+  try {
+    await page.waitForFunction((h) => Reveal.getIndices().h === h, h, { timeout: 2000 });
+  } catch {
+    assert.fail(`${why}: the deck should be on slide index ${h}, it is on ${await slideIndex()}`);
+  }
+}
 const goTo = (h) => page.evaluate((h) => Reveal.slide(h), h);
 /** Waits until the frame's browser-side animation frames counter has moved by `n`; returns the fills meanwhile. */
 async function fillsOver(frame, n) {
@@ -100,6 +109,10 @@ test('a playing scene draws no frame while reveal.js has left its slide, and goe
   assert.equal(await frame.evaluate(() => window.__qp.host.state().play), true, 'the link says play=1: the scene plays');
   const drawnPlaying = await fillsOver(frame, 10);
   assert.ok(drawnPlaying >= 5, `while its slide is shown the scene should draw (about one fill per frame), drew ${drawnPlaying} in 10 frames`);
+  // 'slide:stop' from any window but the parent (here the frame's own) is ignored.
+  await frame.evaluate(() => window.postMessage('slide:stop', '*'));
+  const drawnNotParent = await fillsOver(frame, 10);
+  assert.ok(drawnNotParent >= 5, `a slide:stop that is not the parent's should change nothing, but the scene drew ${drawnNotParent} fills in 10 frames`);
 
   await goTo(2); // reveal.js posts 'slide:stop' to the frame
   await frame.waitForFunction(() => window.__ticks > 0); // the message has been handled once a frame ran
@@ -130,15 +143,26 @@ test('PageDown and PageUp in the focused frame page the deck and do not scroll t
   assert.equal(await slideIndex(), 1, 'ArrowRight on the focused picture orbits the camera; the deck stays on slide 2');
 
   await page.keyboard.press('PageDown');
-  await page.waitForFunction(() => Reveal.getIndices().h === 2);
+  await waitForSlide(2, 'PageDown in the focused frame');
   assert.equal(await frame.evaluate(() => scrollY), 0, 'PageDown did not also scroll the frame');
 
   // Back on the playing slide, from inside its frame again: PageUp goes to the title.
   await goTo(1);
   await frame.locator('.scene-canvas').focus();
   await page.keyboard.press('PageUp');
-  await page.waitForFunction(() => Reveal.getIndices().h === 0);
+  await waitForSlide(0, 'PageUp in the focused frame');
   assert.equal(await frame.evaluate(() => scrollY), 0, 'PageUp did not scroll the frame');
+});
+
+test('a frame whose allow-list does not hold the deck\'s origin keeps PageDown: it scrolls itself, the deck stays', async () => {
+  await goTo(3);
+  const frame = await sceneFrame('unlisted-frame');
+  await frame.locator('.scene-canvas').focus();
+  await page.keyboard.press('PageDown');
+  await frame.waitForFunction(() => scrollY > 0, null, { timeout: 2000 }).catch(() => {});
+  const scrolled = await frame.evaluate(() => scrollY);
+  assert.ok(scrolled > 0, `PageDown should scroll the frame itself (as in any page), scrollY is ${scrolled}`);
+  assert.equal(await slideIndex(), 3, 'the deck stays on the slide: nothing was posted to it');
 });
 
 test('after reveal.js unloads a lazy frame and loads it again, its state is its link', async () => {
@@ -153,7 +177,7 @@ test('after reveal.js unloads a lazy frame and loads it again, its state is its 
   await frame.evaluate(() => window.__qp.host.update([['t', '0.8'], ['follow', 'slerp']]));
   assert.equal(await frame.evaluate(() => window.__qp.host.state().t), 0.8);
 
-  await goTo(3);
+  await goTo(4);
   await page.waitForFunction(() => !document.getElementById('lazy-frame').hasAttribute('src'));
   await screenshot(page, 'deck-away');
   await goTo(2);
