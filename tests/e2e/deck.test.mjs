@@ -106,6 +106,7 @@ async function fillsOver(frame, n) {
 test('a playing scene draws no frame while reveal.js has left its slide, and goes on (same state, same link) when it is back', async () => {
   await goTo(1);
   const frame = await sceneFrame('playing-frame');
+  assert.equal(await frame.evaluate(() => self.origin), 'null', 'the frame is sandboxed with allow-scripts only (origin "null")');
   assert.equal(await frame.evaluate(() => window.__qp.host.state().play), true, 'the link says play=1: the scene plays');
   const drawnPlaying = await fillsOver(frame, 10);
   assert.ok(drawnPlaying >= 5, `while its slide is shown the scene should draw (about one fill per frame), drew ${drawnPlaying} in 10 frames`);
