@@ -21,6 +21,7 @@ import { quote, SETTING_PARAMS } from './lib/state.js';
 import { statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
 import { formulasTypeset } from './lib/formula.js';
+import { followHidden } from './lib/deck.js';
 
 const STYLE_URL = new URL('./style.css', import.meta.url).href;
 const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
@@ -42,6 +43,7 @@ export class QuatPlayground extends HTMLElement {
   #status = null;
   #pending = null;
   #generation = 0;
+  #stopFollowing = null;
 
   constructor() {
     super();
@@ -155,6 +157,9 @@ export class QuatPlayground extends HTMLElement {
       });
       this.#host = hostScene(this.#root, scene, { core: coreModule, settings, share: { base: BASE } });
       this.#host.load(attributePairs(this).filter(([n]) => !HOST_ATTRIBUTE(n) && n !== 'compact'));
+      // On a reveal.js slide that is not shown (hidden): no frames drawn (lib/deck.js).
+      const host = this.#host;
+      this.#stopFollowing = followHidden(this, (on) => host.instance.hold?.(on));
     } catch (err) {
       messages.push(`This scene could not start: ${errorText(err)}`);
       console.error(err);
@@ -169,6 +174,8 @@ export class QuatPlayground extends HTMLElement {
 
   #unmount() {
     delete this.dataset.failed;
+    this.#stopFollowing?.();
+    this.#stopFollowing = null;
     if (!this.#host) return;
     try {
       this.#host.unmount();

@@ -5,7 +5,8 @@
 // unchanged; PageDown and PageUp in the focused frame page the deck and do not scroll the
 // frame, while an arrow key stays with the picture; after reveal.js unloads a lazy frame
 // (data-src) and loads it again, its state is its link's; a frame without the deck's origin on
-// its allow-list posts nothing (PageDown scrolls the frame). One browser, one page.
+// its allow-list posts nothing (PageDown scrolls the frame); a <quat-playground> element on a
+// slide draws nothing while reveal.js hides its slide. One browser, one page.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -44,7 +45,7 @@ before(async () => {
   // In every frame of the playground: count the canvas fills (the renderer fills the
   // background first in every draw) and, independently, the animation frames the browser runs.
   await context.addInitScript(() => {
-    if (!location.pathname.endsWith('/embed.html')) return;
+    if (!location.pathname.endsWith('/embed.html') && !location.pathname.endsWith('/deck.html')) return;
     window.__fills = 0;
     window.__ticks = 0;
     const fill = CanvasRenderingContext2D.prototype.fillRect;
@@ -166,6 +167,30 @@ test('a frame whose allow-list does not hold the deck\'s origin keeps PageDown: 
   assert.equal(await slideIndex(), 3, 'the deck stays on the slide: nothing was posted to it');
 });
 
+test('a <quat-playground> element on a slide draws nothing while its slide is hidden, and goes on when it is shown', async () => {
+  // The deck page counts the element's fills (reveal.js itself draws on no canvas).
+  await goTo(1);
+  await page.waitForFunction(() => document.getElementById('qp').dataset.ready === 'true');
+  const element = () => page.evaluate(() => ({ state: document.getElementById('qp').state, link: document.getElementById('qp').link }));
+  const hidden = await fillsOver(page, 20);
+  assert.equal(hidden, 0, `on a slide not yet shown (hidden) the element should draw nothing, drew ${hidden} in 20 frames`);
+  await goTo(4);
+  const shown = await fillsOver(page, 10);
+  assert.ok(shown >= 5, `on the current slide the element should draw, drew ${shown} in 10 frames`);
+  await goTo(5);
+  await fillsOver(page, 2);
+  const before = await element();
+  const away = await fillsOver(page, 20);
+  const afterAway = await element();
+  assert.equal(away, 0, `with its slide left the element should draw nothing, drew ${away} in 20 frames`);
+  assert.equal(afterAway.state.play, true, 'holding does not turn Play off');
+  assert.equal(afterAway.link, before.link, 'the link does not change while the slide is hidden');
+  await goTo(4);
+  const back = await fillsOver(page, 10);
+  assert.ok(back >= 5, `back on its slide the element should draw again, drew ${back} in 10 frames`);
+  await screenshot(page, 'deck-element-1280x720');
+});
+
 test('after reveal.js unloads a lazy frame and loads it again, its state is its link', async () => {
   await goTo(2);
   let frame = await sceneFrame('lazy-frame');
@@ -178,7 +203,7 @@ test('after reveal.js unloads a lazy frame and loads it again, its state is its 
   await frame.evaluate(() => window.__qp.host.update([['t', '0.8'], ['follow', 'slerp']]));
   assert.equal(await frame.evaluate(() => window.__qp.host.state().t), 0.8);
 
-  await goTo(4);
+  await goTo(5);
   await page.waitForFunction(() => !document.getElementById('lazy-frame').hasAttribute('src'));
   await screenshot(page, 'deck-away');
   await goTo(2);

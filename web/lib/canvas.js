@@ -83,9 +83,12 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
   let playing = false;
   let rafId = 0;
   let last = null;
+  // This loop's own hold (`loop.hold`), besides the page's (`holdFrames`).
+  let holding = false;
+  const stopped = () => held || holding;
   function tick(time) {
     rafId = 0;
-    if (!playing || held) return;
+    if (!playing || stopped()) return;
     const dt = last === null ? 0 : Math.min(Math.max((time - last) / 1000, 0), 0.1);
     last = time;
     try {
@@ -98,7 +101,7 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
     rafId = requestAnimationFrame(tick);
   }
   const resume = () => {
-    if (!playing || rafId) return;
+    if (!playing || rafId || stopped()) return;
     last = null;
     rafId = requestAnimationFrame(tick);
   };
@@ -113,7 +116,7 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
       if (playing) return;
       playing = true;
       last = null;
-      if (!held) rafId = requestAnimationFrame(tick);
+      if (!stopped()) rafId = requestAnimationFrame(tick);
       onChange(true);
     },
     pause() {
@@ -126,6 +129,15 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
     toggle() {
       if (playing) loop.pause();
       else loop.play();
+    },
+    /**
+     * Holds (`true`) or releases (`false`) this loop only, as `holdFrames` does the page's: it
+     * stays playing, draws no frame while held, and goes on from where it was.
+     * @param {boolean} on
+     */
+    hold(on) {
+      holding = on;
+      resume();
     },
     destroy() {
       loop.pause();

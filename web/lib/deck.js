@@ -8,6 +8,9 @@
 // - PageUp/PageDown (a clicker's keys) in the focused frame page the deck, posted to the
 //   parent at an exact origin of the allow-list (`origins=`, lib/messages.js); the frame then
 //   does not also page itself. Arrow keys stay with the scene's controls.
+// - A <quat-playground> element on a slide is in the deck's own page, where reveal.js posts
+//   nothing: it holds its animation while it is inside an element with the `hidden` attribute,
+//   which reveal.js sets on every slide but the current one.
 import { holdFrames } from './canvas.js';
 
 /** The keys a deck pages with, and reveal.js's method for each (its keyboard.js: PageUp is prev). */
@@ -82,4 +85,25 @@ export function followDeck(origins, win = window) {
     win.removeEventListener('message', onMessage);
     win.removeEventListener('keydown', onKey);
   };
+}
+
+/**
+ * Calls `hold(true)` while `element` is inside an element with the `hidden` attribute (reveal.js
+ * sets it on every slide but the current one, and keeps the next ones displayed), and
+ * `hold(false)` when it is not any more; once now. Returns a remover.
+ * @param {Element} element
+ * @param {(on: boolean) => void} hold
+ */
+export function followHidden(element, hold) {
+  let last = null;
+  const check = () => {
+    const on = element.closest('[hidden]') !== null;
+    if (on === last) return;
+    last = on;
+    hold(on);
+  };
+  const observer = new MutationObserver(check);
+  observer.observe(element.ownerDocument.documentElement, { attributes: true, attributeFilter: ['hidden'], subtree: true });
+  check();
+  return () => observer.disconnect();
 }

@@ -347,6 +347,8 @@ function mountScene(spec, root, settings) {
     /** Whether the scene has Play; `togglePlay()` plays or pauses it (the Space key). */
     hasPlay,
     togglePlay: () => hasPlay && loop.toggle(),
+    /** Holds the animation (true) without pausing it, or releases it (false): lib/deck.js. */
+    hold: (on) => loop.hold(on),
     /** Reset: the core's defaults (the R key). */
     reset: resetScene,
     /** The playback speed, one of SPEEDS; `faster(±1)` steps through them (the + and − keys). */
