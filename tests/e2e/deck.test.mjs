@@ -134,7 +134,7 @@ test('a playing scene draws no frame while reveal.js has left its slide, and goe
   assert.notEqual(tBack, afterAway.state.t, `t should move again after slide:start (it stayed ${tBack})`);
 });
 
-test('PageDown and PageUp in the focused frame page the deck and do not scroll the frame; an arrow key stays with the picture', async () => {
+test('PageDown, PageUp and the black-screen key in the focused frame reach the deck and do not scroll the frame; an arrow key stays with the picture', async () => {
   await goTo(1);
   const frame = await sceneFrame('playing-frame');
   await frame.locator('.scene-canvas').focus();
@@ -147,6 +147,16 @@ test('PageDown and PageUp in the focused frame page the deck and do not scroll t
   await page.keyboard.press('PageDown');
   await waitForSlide(2, 'PageDown in the focused frame');
   assert.equal(await frame.evaluate(() => scrollY), 0, 'PageDown did not also scroll the frame');
+
+  // The clicker's "black screen" key ('.'): reveal.js's pause, and back.
+  await goTo(1);
+  await frame.locator('.scene-canvas').focus();
+  await page.keyboard.press('.');
+  await page.waitForFunction(() => Reveal.isPaused(), null, { timeout: 2000 }).catch(() => {});
+  assert.equal(await page.evaluate(() => Reveal.isPaused()), true, "'.' in the focused frame blacks the deck out (reveal.js's togglePause)");
+  await page.keyboard.press('.');
+  await page.waitForFunction(() => !Reveal.isPaused(), null, { timeout: 2000 }).catch(() => {});
+  assert.equal(await page.evaluate(() => Reveal.isPaused()), false, "'.' again brings the deck back");
 
   // Back on the playing slide, from inside its frame again: PageUp goes to the title.
   await goTo(1);

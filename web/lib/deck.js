@@ -5,16 +5,20 @@
 // - 'slide:stop' holds the page's animation loops (no frame is drawn while the slide is away)
 //   and 'slide:start' releases them; nothing else changes (the scene's state, Play, its link).
 //   Only from `window.parent`: the one window that can hide the frame anyway.
-// - PageUp/PageDown (a clicker's keys) in the focused frame page the deck, posted to the
-//   parent at an exact origin of the allow-list (`origins=`, lib/messages.js); the frame then
-//   does not also page itself. Arrow keys stay with the scene's controls.
+// - PageUp/PageDown (a clicker's keys) in the focused frame page the deck, and its "black
+//   screen" key ('.' or 'b') blacks it out: reveal.js's API call, posted to the parent at an
+//   exact origin of the allow-list (`origins=`, lib/messages.js); the frame then does not also
+//   page itself. Arrow keys stay with the scene's controls.
 // - A <quat-playground> element on a slide is in the deck's own page, where reveal.js posts
 //   nothing: it holds its animation while it is inside an element with the `hidden` attribute,
 //   which reveal.js sets on every slide but the current one.
 import { holdFrames } from './canvas.js';
 
-/** The keys a deck pages with, and reveal.js's method for each (its keyboard.js: PageUp is prev). */
-export const DECK_KEYS = { PageDown: 'next', PageUp: 'prev' };
+/**
+ * A clicker's keys, and reveal.js's method for each (its keyboard.js): PageDown and PageUp page,
+ * the "black screen" button ('.', or 'b' on some clickers) blacks the deck out and back.
+ */
+export const DECK_KEYS = { PageDown: 'next', PageUp: 'prev', '.': 'togglePause', b: 'togglePause' };
 
 /** Text boxes keep every key (reveal.js leaves focused inputs alone too). */
 const TEXT = 'input:not([type="range"]):not([type="checkbox"]):not([type="radio"]):not([type="button"]), textarea, select, [contenteditable]';
@@ -57,6 +61,7 @@ export function deckCall(event) {
   const method = Object.hasOwn(DECK_KEYS, event.key) ? DECK_KEYS[event.key] : null;
   if (!method || event.defaultPrevented || event.ctrlKey || event.metaKey) return null;
   if (event.target instanceof Element && event.target.closest(TEXT)) return null;
+  if (method === 'togglePause' && (event.altKey || event.shiftKey)) return null;
   return JSON.stringify(event.altKey ? { method, args: [{ skipFragments: true }] } : { method });
 }
 
