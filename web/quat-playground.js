@@ -21,7 +21,7 @@ import { quote, SETTING_PARAMS } from './lib/state.js';
 import { statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
 import { formulasTypeset } from './lib/formula.js';
-import { followHidden } from './lib/deck.js';
+import { followHidden, keepControlKeys } from './lib/deck.js';
 
 const STYLE_URL = new URL('./style.css', import.meta.url).href;
 const BASE = new URL(/* @vite-ignore */ './', import.meta.url).href;
@@ -52,6 +52,8 @@ export class QuatPlayground extends HTMLElement {
     this.#status = el('p', { class: 'app-status', role: 'alert' });
     this.#frame = el('div', { class: 'qp-embed' }, this.#root, this.#status);
     shadow.append(el('link', { rel: 'stylesheet', href: STYLE_URL }), this.#frame);
+    // The keys its controls use stay inside (a deck's shortcuts would act on them too: lib/deck.js).
+    keepControlKeys(shadow);
   }
 
   connectedCallback() {

@@ -6,7 +6,8 @@
 // frame, while an arrow key stays with the picture; after reveal.js unloads a lazy frame
 // (data-src) and loads it again, its state is its link's; a frame without the deck's origin on
 // its allow-list posts nothing (PageDown scrolls the frame); a <quat-playground> element on a
-// slide draws nothing while reveal.js hides its slide. One browser, one page.
+// slide draws nothing while reveal.js hides its slide, and keeps the keys its controls use
+// (arrows on the picture, letters in a text box) from reveal.js. One browser, one page.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -177,7 +178,7 @@ test('a frame whose allow-list does not hold the deck\'s origin keeps PageDown: 
   assert.equal(await slideIndex(), 3, 'the deck stays on the slide: nothing was posted to it');
 });
 
-test('a <quat-playground> element on a slide draws nothing while its slide is hidden, and goes on when it is shown', async () => {
+test('a <quat-playground> element on a slide draws nothing while its slide is hidden and goes on when shown; its controls keep their keys, PageDown reaches the deck', async () => {
   // The deck page counts the element's fills (reveal.js itself draws on no canvas).
   await goTo(1);
   await page.waitForFunction(() => document.getElementById('qp').dataset.ready === 'true');
@@ -199,6 +200,20 @@ test('a <quat-playground> element on a slide draws nothing while its slide is hi
   const back = await fillsOver(page, 10);
   assert.ok(back >= 5, `back on its slide the element should draw again, drew ${back} in 10 frames`);
   await screenshot(page, 'deck-element-1280x720');
+  // Keys used inside the element stay there: an arrow on its picture orbits, a letter typed in
+  // one of its text boxes is text (reveal.js would page on 'n' and go fullscreen on 'f').
+  await page.locator('#qp .scene-canvas').focus();
+  await page.keyboard.press('ArrowRight');
+  assert.equal(await slideIndex(), 4, 'ArrowRight on the element\'s focused picture stays with the picture; the deck stays');
+  const box = page.locator('#qp input[type="text"], #qp input:not([type])').first();
+  await box.focus();
+  await page.keyboard.press('n');
+  assert.equal(await slideIndex(), 4, "'n' typed in a text box of the element is text; the deck stays");
+  await page.keyboard.press('Backspace');
+  // PageDown from the element's picture goes on to the deck (reveal.js's own keys).
+  await page.locator('#qp .scene-canvas').focus();
+  await page.keyboard.press('PageDown');
+  await waitForSlide(5, 'PageDown on the element\'s picture');
 });
 
 test('after reveal.js unloads a lazy frame and loads it again, its state is its link', async () => {

@@ -11,7 +11,8 @@
 //   page itself. Arrow keys stay with the scene's controls.
 // - A <quat-playground> element on a slide is in the deck's own page, where reveal.js posts
 //   nothing: it holds its animation while it is inside an element with the `hidden` attribute,
-//   which reveal.js sets on every slide but the current one.
+//   which reveal.js sets on every slide but the current one; and the keys its controls use do
+//   not reach the page's shortcuts (reveal.js's), which cannot see into its shadow root.
 import { holdFrames } from './canvas.js';
 
 /**
@@ -111,4 +112,28 @@ export function followHidden(element, hold) {
   observer.observe(element.ownerDocument.documentElement, { attributes: true, attributeFilter: ['hidden'], subtree: true });
   check();
   return () => observer.disconnect();
+}
+
+/** Keys a focused native control uses (a slider, a select, a checkbox, a button). */
+const CONTROL_KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Home', 'End', ' ', 'Enter']);
+const NATIVE_CONTROLS = 'input, select, button, summary, [role="slider"]';
+
+/**
+ * Keeps inside `root` (a shadow root) the keys its controls use: everything typed in a text
+ * box, a key a control inside handled (preventDefault: the picture's arrows), and the arrows,
+ * Home, End, Space and Enter on a native control. The page's own shortcuts (reveal.js's on the
+ * document: arrows page, 'n', 'f', 'b') then do not act on them too: from outside, the focus
+ * is the host element, not a text box, so reveal.js cannot tell. PageUp and PageDown go on to
+ * the page (a clicker pages the deck). Returns a remover.
+ * @param {ShadowRoot} root
+ */
+export function keepControlKeys(root) {
+  const onKey = (event) => {
+    const target = event.composedPath()[0];
+    if (!(target instanceof Element)) return;
+    if (target.closest(TEXT) && event.key !== 'PageUp' && event.key !== 'PageDown') event.stopPropagation();
+    else if (event.defaultPrevented || (CONTROL_KEYS.has(event.key) && target.closest(NATIVE_CONTROLS))) event.stopPropagation();
+  };
+  root.addEventListener('keydown', onKey);
+  return () => root.removeEventListener('keydown', onKey);
 }
