@@ -49,6 +49,10 @@ before(async () => {
     if (!location.pathname.endsWith('/embed.html') && !location.pathname.endsWith('/deck.html')) return;
     window.__fills = 0;
     window.__ticks = 0;
+    // What reveal.js posts to the frame (registered before the page's own listener, so a message
+    // seen here has been handled by the page too once the test reads it).
+    window.__slideMessages = [];
+    window.addEventListener('message', (e) => typeof e.data === 'string' && e.data.startsWith('slide:') && window.__slideMessages.push(e.data));
     const fill = CanvasRenderingContext2D.prototype.fillRect;
     CanvasRenderingContext2D.prototype.fillRect = function (...args) {
       window.__fills++;
@@ -117,9 +121,10 @@ test('a playing scene draws no frame while reveal.js has left its slide, and goe
   const drawnNotParent = await fillsOver(frame, 10);
   assert.ok(drawnNotParent >= 5, `a slide:stop that is not the parent's should change nothing, but the scene drew ${drawnNotParent} fills in 10 frames`);
 
+  const seen = await frame.evaluate(() => window.__slideMessages.length);
   await goTo(2); // reveal.js posts 'slide:stop' to the frame
-  await frame.waitForFunction(() => window.__ticks > 0); // the message has been handled once a frame ran
-  await fillsOver(frame, 2); // the frame that may have been scheduled before the message
+  await frame.waitForFunction((n) => window.__slideMessages.slice(n).includes('slide:stop'), seen);
+  await fillsOver(frame, 2); // a frame requested before the message runs, and draws nothing
   const before = await frame.evaluate(() => ({ state: window.__qp.host.state(), link: window.__qp.host.link() }));
   const drawnAway = await fillsOver(frame, 20);
   const afterAway = await frame.evaluate(() => ({ state: window.__qp.host.state(), link: window.__qp.host.link() }));
@@ -128,7 +133,9 @@ test('a playing scene draws no frame while reveal.js has left its slide, and goe
   assert.equal(afterAway.link, before.link, 'the link does not change while the slide is away (t stands still)');
   assert.equal(await frame.locator('[data-action="play"]').getAttribute('aria-pressed'), 'false', 'the Play button still says playing (Pause shown)');
 
+  const seenAway = await frame.evaluate(() => window.__slideMessages.length);
   await goTo(1); // 'slide:start'
+  await frame.waitForFunction((n) => window.__slideMessages.slice(n).includes('slide:start'), seenAway);
   const drawnBack = await fillsOver(frame, 10);
   assert.ok(drawnBack >= 5, `back on its slide the scene should draw again, drew ${drawnBack} in 10 frames`);
   const tBack = await frame.evaluate(() => window.__qp.host.state().t);
