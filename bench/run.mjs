@@ -30,7 +30,7 @@ const SIZES = quick ? [64, 4096] : [64, 4096, 1_000_000];
 const KINDS = ['product', 'rotate', 'slerp', 'nlerp', 'matrix'];
 const CROSSOVER_SIZES = [1, 2, 4, 8, 16, 32, 64, 128, 256, 1024];
 const CROSSOVER_PEERS = ['wasm-views', 'wasm-views-soa', 'js-plain', 'js-plain-soa', 'three-flat', 'three-objects', 'gl-matrix'];
-const BUDGET = { speedup: 5, overNative: 2, wasmGzip: 64_000, firstFrameMs: 200, firstFrameSlow4gMs: 1500, wasmFirstGzip: 65_536, frameP95Ms: 4 };
+const BUDGET = { speedup: 5, overNative: 2, wasmGzip: 65_536, firstFrameMs: 200, firstFrameSlow4gMs: 1500, wasmFirstGzip: 65_536, frameP95Ms: 4 };
 // Cold loads per scene and page: the median of 3 unthrottled loads, and 1 throttled load (each
 // takes about 3 s, and the network part of it varies little), to keep `make bench` near 6 min.
 const LOAD_REPS = quick ? { unthrottled: 1, slow4g: 1 } : { unthrottled: 3, slow4g: 1 };

@@ -158,10 +158,12 @@ fn paint_text(
     };
     let font = (*bold, (size * emphasis * 10.0).round() as i64);
     if pen.font != Some(font) {
+        // The size in tenths of a pixel, written with integers (`12.3px`): no float printing.
         ctx.set_font(&format!(
-            "{}{:.1}px system-ui, sans-serif",
+            "{}{}.{}px system-ui, sans-serif",
             if *bold { "bold " } else { "" },
-            font.1 as f64 / 10.0
+            font.1.div_euclid(10),
+            font.1.rem_euclid(10)
         ));
         pen.font = Some(font);
     }

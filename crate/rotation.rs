@@ -155,7 +155,8 @@ pub fn check_rotation_matrix(m: DMat4) -> MathResult<()> {
     if off > ROTATION_TOLERANCE {
         return Err(MathError::NotARotation {
             reason: format!(
-                "its rows are not orthonormal (R R^T differs from the identity by up to {off:.3e})"
+                "its rows are not orthonormal (R R^T differs from the identity by up to {})",
+                crate::decimal::exponent(off, 3)
             ),
         });
     }
@@ -163,7 +164,8 @@ pub fn check_rotation_matrix(m: DMat4) -> MathResult<()> {
     if (det - 1.0).abs() > ROTATION_TOLERANCE {
         return Err(MathError::NotARotation {
             reason: format!(
-                "its determinant is {det:.6}, not 1 (a negative determinant is a reflection)"
+                "its determinant is {}, not 1 (a negative determinant is a reflection)",
+                crate::decimal::fixed(det, 6)
             ),
         });
     }

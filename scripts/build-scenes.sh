@@ -13,7 +13,7 @@ for id in "${SCENES[@]}"; do
 		# The calculator is built at opt-level "z" (4 kB gzipped smaller than "s"; it has no
 		# hot loop, and the kernels' crate stays at opt-level 3). The other scenes stay at "s".
 		level=s
-		[[ $id == calculator ]] && level=z
+		[[ $id == calculator || $id == benchmark ]] && level=z
 		CARGO_PROFILE_RELEASE_OPT_LEVEL=$level wasm-pack --quiet build --target web --release --no-pack \
 			--out-dir "web/pkg-scenes/$id" --out-name "$id" -- --no-default-features --features "scene-$id"
 		rm -f "web/pkg-scenes/$id/.gitignore"

@@ -37,9 +37,9 @@ pub(crate) fn path(shortest: Option<bool>) -> Path {
 /// `" + 2i"` or `" - 2i"`; a negative zero prints as `+ 0`.
 fn signed(value: f64, unit: &str) -> String {
     if value < 0.0 {
-        format!(" - {}{unit}", -value)
+        format!(" - {}{unit}", crate::decimal::display(-value))
     } else {
-        format!(" + {}{unit}", value + 0.0)
+        format!(" + {}{unit}", crate::decimal::display(value + 0.0))
     }
 }
 
@@ -150,7 +150,11 @@ impl Complex {
     /// `"a + bi"`, e.g. `"-5 + 10i"`.
     #[wasm_bindgen(js_name = toString)]
     pub fn to_string_js(&self) -> String {
-        format!("{}{}", self.0.re + 0.0, signed(self.0.im, "i"))
+        format!(
+            "{}{}",
+            crate::decimal::display(self.0.re + 0.0),
+            signed(self.0.im, "i")
+        )
     }
 }
 
@@ -395,7 +399,7 @@ impl Quaternion {
         let q = self.0;
         format!(
             "{}{}{}{}",
-            q.w,
+            crate::decimal::display(q.w),
             signed(q.x, "i"),
             signed(q.y, "j"),
             signed(q.z, "k")

@@ -57,8 +57,23 @@ impl Surface {
 
     /// Paints `layers` drawn for `view` (unless `always`, not again when unchanged).
     pub fn paint(&self, layers: Vec<Layer>, view: Viewport, always: bool) -> Result<(), JsError> {
-        self.painter
-            .paint(layers, view, always)
-            .map_err(|e| JsError::new(&format!("drawing on the canvas failed: {e:?}")))
+        self.painter.paint(layers, view, always).map_err(|e| {
+            JsError::new(&format!(
+                "drawing on the canvas failed: {}",
+                exception_text(&e)
+            ))
+        })
     }
+}
+
+/// What a JavaScript exception says: its text, or an `Error`'s message (not `{:?}`, which would add
+/// Rust's float printing to every module for a number thrown).
+fn exception_text(e: &wasm_bindgen::JsValue) -> String {
+    use wasm_bindgen::JsCast;
+    e.as_string()
+        .or_else(|| {
+            e.dyn_ref::<js_sys::Error>()
+                .map(|x| String::from(x.message()))
+        })
+        .unwrap_or_else(|| "an exception that is not an Error".to_string())
 }

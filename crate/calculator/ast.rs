@@ -164,9 +164,9 @@ impl Expr {
 /// The shortest text that reads back as exactly `v` (`5`, `0.25`, `1e-7`, `1e300`).
 pub fn number_text(v: f64) -> String {
     if v == v.trunc() && v.abs() < 1e16 {
-        format!("{}", v + 0.0)
+        crate::decimal::display(v + 0.0)
     } else {
-        format!("{v:?}")
+        crate::decimal::debug(v)
     }
 }
 

@@ -7,7 +7,7 @@ use glam::DVec3;
 use super::ast::{BinaryOp, Expr, ExprKind, Program, Statement, Unit};
 use super::error::{CalcError, Span};
 use super::lexer::clip;
-use super::limits::{MAX_EXPONENT, MAX_STEPS};
+use super::limits::{MAX_EXPONENT, MAX_EXPONENT_TEXT, MAX_STEPS};
 use super::steps::{self, Step};
 use super::value::{Kind, Value};
 use crate::complex::Complex;
@@ -292,7 +292,7 @@ impl Evaluator {
             return Err(CalcError::new(
                 exponent.span,
                 format!("the exponent {} is too large", steps::number(t, 4)),
-                format!("use one between -{MAX_EXPONENT:e} and {MAX_EXPONENT:e}"),
+                format!("use one between -{MAX_EXPONENT_TEXT} and {MAX_EXPONENT_TEXT}"),
             ));
         }
         let kind = x.kind.as_number();

@@ -36,17 +36,17 @@ pub struct Step {
 /// numbers in exponent form.
 pub fn number(v: f64, digits: usize) -> String {
     if !v.is_finite() {
-        return format!("{v}");
+        return crate::decimal::display(v);
     }
     let a = v.abs();
     let text = if a != 0.0 && (a >= 1e15 || a < 0.5 * 10f64.powi(-(digits as i32))) {
-        let s = format!("{v:.digits$e}");
+        let s = crate::decimal::exponent(v, digits);
         match s.split_once('e') {
             Some((mantissa, exponent)) => format!("{}e{exponent}", trim(mantissa)),
             None => s,
         }
     } else {
-        trim(&format!("{v:.digits$}"))
+        trim(&crate::decimal::fixed(v, digits))
     };
     if text == "-0" {
         "0".to_string()

@@ -508,9 +508,9 @@ pub fn short_number(value: f64) -> String {
     }
     let magnitude = value.abs();
     let text = if magnitude >= 1e6 || (magnitude > 0.0 && magnitude < 0.005) {
-        format!("{value:.1e}")
+        crate::decimal::exponent(value, 1)
     } else {
-        let fixed = format!("{value:.2}");
+        let fixed = crate::decimal::fixed(value, 2);
         let trimmed = fixed.trim_end_matches('0').trim_end_matches('.');
         trimmed.to_string()
     };

@@ -107,7 +107,10 @@ impl BarChart {
         if let Some(t) = ns {
             if !(t.is_finite() && t > 0.0) {
                 return Err(MathError::NotPositive {
-                    what: format!("the time per item of \"{label}\" ({t} ns)"),
+                    what: format!(
+                        "the time per item of \"{label}\" ({} ns)",
+                        crate::decimal::display(t)
+                    ),
                 });
             }
         }
@@ -197,7 +200,9 @@ impl BarChart {
                 let numbers = match (bar.ns, bar.ok, js_best) {
                     (None, _, _) => "not measured".to_string(),
                     (Some(_), false, _) => "wrong result".to_string(),
-                    (Some(ns), true, Some(js)) => format!("{} ns  {:.1}x", digits(ns), js / ns),
+                    (Some(ns), true, Some(js)) => {
+                        format!("{} ns  {}x", digits(ns), crate::decimal::fixed(js / ns, 1))
+                    }
                     (Some(ns), true, None) => format!("{} ns", digits(ns)),
                 };
                 out.push(Drawn::text(
@@ -217,15 +222,16 @@ impl BarChart {
 
 /// Three significant digits: 0.412, 4.12, 41.2, 412.
 fn digits(ns: f64) -> String {
-    if ns < 1.0 {
-        format!("{ns:.3}")
+    let decimals = if ns < 1.0 {
+        3
     } else if ns < 10.0 {
-        format!("{ns:.2}")
+        2
     } else if ns < 100.0 {
-        format!("{ns:.1}")
+        1
     } else {
-        format!("{ns:.0}")
-    }
+        0
+    };
+    crate::decimal::fixed(ns, decimals)
 }
 
 fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Shape {

@@ -974,7 +974,8 @@ impl ComplexScene {
             && (0.0..=f64::from(MAX_TURNS)).contains(&turns))
         {
             return Err(format!(
-                "turns must be a whole number from 0 to {MAX_TURNS}, not {turns}"
+                "turns must be a whole number from 0 to {MAX_TURNS}, not {}",
+                crate::decimal::display(turns)
             ));
         }
         // Lossless: a whole number in 0..=MAX_TURNS.
@@ -1114,10 +1115,10 @@ fn superscript(n: u32) -> String {
 fn number_label(value: f64, unit: &str) -> String {
     let v = value + 0.0;
     let text = if v != 0.0 && (v.abs() >= 1e5 || v.abs() < 1e-3) {
-        format!("{v:e}")
+        crate::decimal::shortest_exponent(v)
     } else {
         // At most 3 decimals, without trailing zeros.
-        let t = format!("{v:.3}");
+        let t = crate::decimal::fixed(v, 3);
         let t = t.trim_end_matches('0').trim_end_matches('.').to_string();
         t.replace('-', "−")
     };

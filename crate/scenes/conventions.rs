@@ -392,7 +392,10 @@ impl ConventionsScene {
         let line = 20.0 * emphasis;
         let mut caption = vec!["right-handed: x × y = z".to_string()];
         if (scale - 1.0).abs() > 1e-12 {
-            caption.push(format!("v and v′ drawn at ×{scale:.3} to fit"));
+            caption.push(format!(
+                "v and v′ drawn at ×{} to fit",
+                crate::decimal::fixed(scale, 3)
+            ));
         }
         for (i, text) in caption.into_iter().enumerate() {
             let d = Drawn {

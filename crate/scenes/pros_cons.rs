@@ -1371,8 +1371,9 @@ impl crate::scenes::Scene for ProsConsScene {
                 r.say(
                     "seed",
                     format!(
-                        "the seed must be a whole number from 0 to {}; {seed} was given",
-                        u32::MAX
+                        "the seed must be a whole number from 0 to {}; {} was given",
+                        u32::MAX,
+                        crate::decimal::display(seed)
                     ),
                 );
             }

@@ -852,7 +852,7 @@ impl SlerpScene {
             let mut d = Drawn::text(
                 -1.2,
                 [width - 12.0, 16.0 + 19.0 * e],
-                format!("t = {:.2}", self.t),
+                format!("t = {}", crate::decimal::fixed(self.t, 2)),
                 12.5,
                 [200, 208, 225],
                 Align::Right,
@@ -1032,9 +1032,9 @@ impl SlerpScene {
                 (v, " rad")
             };
             if v != 0.0 && v.abs() < 0.01 {
-                format!("{v:.2e}{u}")
+                format!("{}{u}", crate::decimal::exponent(v, 2))
             } else {
-                format!("{v:.2}{u}")
+                format!("{}{u}", crate::decimal::fixed(v, 2))
             }
         };
         drawn.push(text([left - 6.0, y0], unit(0.0), Align::Right));
