@@ -133,6 +133,11 @@ export function defineScene(spec) {
     summary: spec.summary,
     /** The names of the link parameters (known before the core is loaded). */
     paramNames: Object.keys(spec.params),
+    /** For tours (lib/tour.js): the core's class name, the link readers (no defaults: those are
+     *  the core's) and the readout labels. */
+    coreClass: spec.coreClass,
+    readers: spec.params,
+    readoutLabels: (spec.readouts ?? []).map(([label]) => label),
     /** The core's defaults, the state of a new scene (`XScene.defaults()`). */
     defaults: () => sceneCore(spec.id)[spec.coreClass].defaults(),
     /** The link parameters with the core's defaults (read once, after the core is loaded). */
@@ -175,6 +180,8 @@ function mountScene(spec, root, settings) {
   const kit = { scene, settings, f, ui, change, apply, showMessage, refresh: () => refresh(), get loop() { return loop; } };
   // `before: true` puts a control above Play and Reset (a custom control may say so itself).
   const controls = (spec.controls ?? []).map((c) => ({ before: c.before, main: c.main, ...buildControl(c, kit) }));
+  // `data-control`: which parameter a control sets (a tour's `lock` disables it: lib/tour-player.js).
+  (spec.controls ?? []).forEach((c, i) => c.name && controls[i].element?.setAttribute('data-control', c.name));
   const extra = spec.setup?.(kit) ?? {};
 
   const play = hasPlay ? button(pauseText, () => loop.toggle(), { class: 'primary', 'aria-pressed': 'false', 'data-action': 'play' }) : null;
