@@ -14,6 +14,7 @@ import { hostScene } from './lib/host.js';
 import { SCENES } from './scenes/index.js';
 import { formulasTypeset } from './lib/formula.js';
 import { startOffline } from './lib/offline.js';
+import { createTourPlayer, parseTourHash } from './lib/tour-player.js';
 
 const nav = document.getElementById('scene-nav');
 const root = document.getElementById('scene-root');
@@ -80,7 +81,8 @@ function show(scene, query) {
       core: sceneCore(scene.id),
       settings,
       share: { base: new URL('.', location.href).href },
-      onChange: (link) => history.replaceState(null, '', `#${scene.id}?${link}`),
+      // In a tour the address stays the step's (#tour/NAME/STEP): the tour resets what the audience changed.
+      onChange: (link) => tour.active || history.replaceState(null, '', `#${scene.id}?${link}`),
     });
     window.scrollTo(0, 0); // every scene opens at its top
     current.host = host;
@@ -97,8 +99,29 @@ function show(scene, query) {
   }
 }
 
+/** The tour player (lib/tour-player.js): `#tour/NAME/STEP` shows a step of a tour. */
+const tour = createTourPlayer({
+  scenes: SCENES,
+  settings,
+  root,
+  status,
+  /** Mounts scene `id` for a tour step; resolves to its host (null if another was asked for meanwhile). */
+  showScene: async (id) => {
+    const scene = SCENES.find((s) => s.id === id);
+    await mount(scene, null);
+    if (current?.scene !== scene || !current.host) return null;
+    current.host.root ??= root;
+    return current.host;
+  },
+});
+
 function route() {
   const { id, query } = parseHash();
+  if (id === 'tour' || id.startsWith('tour/')) {
+    const t = parseTourHash(id, query);
+    return tour.open(t.name, t.step, { presenter: t.presenter, pairs: t.pairs });
+  }
+  if (tour.active) tour.stop();
   const scene = SCENES.find((s) => s.id === id) ?? null;
   if (scene) {
     status.textContent = '';
@@ -116,6 +139,8 @@ function ownParams(link) {
 }
 
 function step(delta) {
+  // In a tour the keys (PageDown/PageUp, the arrows, a clicker) step the tour instead.
+  if (tour.step(delta)) return;
   const index = SCENES.indexOf(current?.scene ?? SCENES[0]);
   const next = SCENES[Math.min(SCENES.length - 1, Math.max(0, index + delta))];
   if (next && next !== current?.scene) {
@@ -153,6 +178,10 @@ async function main() {
     describe: (id) => describeParams(SCENES.find((s) => s.id === id)),
     /** The core's defaults of a scene (its class's `defaults()`), as the kit reads them. */
     defaults: (id) => SCENES.find((s) => s.id === id)?.defaults(),
+    /** The tour shown (`{ name, step, steps, presenter, settled }`), or null. */
+    get tour() {
+      return tour.info;
+    },
   };
   // Ready once the formulas (KaTeX, loaded after the first frame) are typeset too.
   await formulasTypeset();
