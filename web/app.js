@@ -91,7 +91,7 @@ function show(scene, query) {
     else if (left.has(scene.id)) {
       // Back to a scene left earlier: its state then (until Reset or a new link).
       host.update(new URLSearchParams(left.get(scene.id)));
-      history.replaceState(null, '', `#${scene.id}?${host.link()}`);
+      if (!tour.active) history.replaceState(null, '', `#${scene.id}?${host.link()}`);
     }
   } catch (err) {
     root.replaceChildren(el('p', { class: 'message has-message', role: 'alert' }, `This scene could not start: ${errorText(err)}`));

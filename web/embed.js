@@ -26,6 +26,7 @@ import { parseOrigins, controlMessage, statePairs } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
 import { formulasTypeset } from './lib/formula.js';
 import { startOffline } from './lib/offline.js';
+import { embedTourStep, tourFailure } from './lib/tour-player.js';
 
 const root = document.getElementById('scene-root');
 const status = document.getElementById('app-status');
@@ -56,7 +57,18 @@ function postHeight(origins) {
 
 async function main() {
   const { pairs, compact, messages } = takeCompact(new URLSearchParams(location.search));
-  const params = new URLSearchParams(pairs);
+  let params = new URLSearchParams(pairs);
+  // A tour's step (embed.html?tour=NAME&step=STEP): its scene and state, with its caption.
+  const tour = params.has('tour') ? await embedTourStep(params, SCENES) : null;
+  if (tour?.errors) {
+    root.replaceChildren(tourFailure(tour.name, tour.errors));
+    document.documentElement.dataset.ready = 'true';
+    return;
+  }
+  if (tour) {
+    params = tour.params;
+    messages.push(...tour.messages);
+  }
   document.documentElement.classList.toggle('compact', compact === true);
   const id = params.get('scene');
   let scene = SCENES.find((s) => s.id === id);
@@ -87,7 +99,7 @@ async function main() {
     share: { base },
     onChange: (link) => {
       try {
-        const keep = `${compact === null ? '' : `&compact=${compact ? 1 : 0}`}${params.has('origins') ? `&origins=${encodeURIComponent(params.get('origins'))}` : ''}`;
+        const keep = `${compact === null ? '' : `&compact=${compact ? 1 : 0}`}${params.has('origins') ? `&origins=${encodeURIComponent(params.get('origins'))}` : ''}${tour ? `&tour=${tour.name}&step=${tour.number}` : ''}`;
         history.replaceState(null, '', `?scene=${encodeURIComponent(scene.id)}&${link}${keep}`);
       } catch {
         // a sandboxed frame (origin "null") may not change its address; the link still copies
@@ -95,6 +107,7 @@ async function main() {
     },
   });
   const shown = host.load(params);
+  tour?.show(Object.assign(host, { root }));
   status.textContent = [messages.length ? `${messages.join('; ')}.` : '', notice].filter(Boolean).join(' ');
 
   window.addEventListener('message', (event) => {

@@ -100,9 +100,10 @@ export function stepView({ tour, store, onNav, onPresenter, onRun, onExit }) {
   const progress = el('p', { class: 'tour-progress' });
   const question = el('p', { class: 'tour-question' });
   const choices = el('ol', { class: 'tour-choices' });
+  // The answer, once revealed, goes under the caption: the prediction's box leaves the formula's column.
   const answer = el('p', { class: 'tour-answer', role: 'status' });
   const revealButton = el('button', { type: 'button', class: 'primary', 'data-action': 'reveal', onclick: () => reveal() }, 'Reveal (V)');
-  const prediction = el('section', { class: 'tour-prediction', 'aria-label': 'Prediction', hidden: true }, question, choices, el('div', { class: 'tour-reveal-row' }, revealButton, answer));
+  const prediction = el('section', { class: 'tour-prediction', 'aria-label': 'Prediction', hidden: true }, question, choices, el('div', { class: 'tour-reveal-row' }, revealButton));
   const messages = el('p', { class: 'tour-messages', role: 'alert', hidden: true });
   const navButton = (label, delta, action) => el('button', { type: 'button', 'data-action': action, onclick: () => onNav?.(delta) }, label);
   const back = navButton('‹ Back', -1, 'tour-back');
@@ -115,7 +116,7 @@ export function stepView({ tour, store, onNav, onPresenter, onRun, onExit }) {
     onExit ? el('button', { type: 'button', 'data-action': 'tour-exit', onclick: () => onExit() }, 'End tour') : null,
   );
   // The caption under the picture (its stage bar), the prediction at the top of the panel.
-  const panel = el('section', { class: 'tour-panel', 'aria-label': `Tour: ${tour.title}` }, el('div', { class: 'tour-head' }, progress, nav), caption, messages);
+  const panel = el('section', { class: 'tour-panel', 'aria-label': `Tour: ${tour.title}` }, el('div', { class: 'tour-head' }, progress, nav), caption, answer, messages);
   /** What the last decoration changed, undone by the next. */
   let undo = [];
   let current = null; // { host, step }
@@ -205,10 +206,11 @@ export function stepView({ tour, store, onNav, onPresenter, onRun, onExit }) {
 
   function showPrediction(step) {
     const p = step.prediction;
-    prediction.hidden = !p;
-    if (!p) return;
     const run = store.get();
-    const revealed = !!run.revealed[step.number];
+    const revealed = !!p && !!run.revealed[step.number];
+    prediction.hidden = !p || revealed;
+    answer.hidden = !revealed;
+    if (!p) return;
     const counts = run.counts[step.number] ?? [];
     question.replaceChildren(el('strong', {}, 'Predict: '), p.question);
     choices.replaceChildren(
@@ -223,7 +225,10 @@ export function stepView({ tour, store, onNav, onPresenter, onRun, onExit }) {
       ),
     );
     revealButton.hidden = revealed;
-    answer.textContent = revealed ? `Answer: ${p.answer}. ${p.choices[p.answer - 1]}${p.explain ? ` ${p.explain}` : ''}` : '';
+    // Once revealed only the answer stays (with the hands counted), so the formula has room again.
+    choices.hidden = revealed;
+    const hands = counts.some((c) => typeof c === 'number') ? ` Hands: ${p.choices.map((_, i) => `${i + 1}: ${counts[i] ?? '–'}`).join(', ')}.` : '';
+    answer.replaceChildren(...(revealed ? [el('strong', {}, `Answer ${p.answer}: ${p.choices[p.answer - 1]}.`), `${p.explain ? ` ${p.explain}` : ''}${hands}`] : []));
   }
 
   /** Shows the scene again as it is (the kit then fits the formulas to the room left). */
@@ -447,8 +452,12 @@ export function createTourPlayer({ scenes, settings, showScene, root, status }) 
     const same = lastScene === step.scene;
     lastScene = null;
     document.documentElement.dataset.tourSettled = 'false';
+    // A field being typed in keeps its text as typed (the kit): leave it, so it shows the step's value.
+    const focused = document.activeElement;
+    if (focused instanceof HTMLElement && root.contains(focused) && focused.matches('input, select, textarea')) focused.blur();
     const host = await showScene(step.scene);
     if (token !== seq || !host) return;
+    window.scrollTo(0, 0); // every step opens at the slide's top
     const scene = scenes.find((s) => s.id === step.scene);
     const pairs = [...step.pairs, ...settingsPairs(settings)];
     // The panel first, so that the formulas fit below it when the state is applied.
@@ -655,6 +664,41 @@ function tween(host, scene, from, to) {
       cancelled = true;
       cancelAnimationFrame(frame);
       finish();
+    },
+  };
+}
+
+/**
+ * A tour step in a frame (`embed.html?tour=NAME&step=STEP`): resolves to `{ errors }`, or to
+ * `{ params, show(host) }`: the link parameters to load (the step's scene and state, then the
+ * address's own, which win: a frame reloaded after a change comes back as it was), and what
+ * puts the step's caption and prediction on the mounted scene (V reveals). One step per frame;
+ * the deck pages between frames.
+ * @param {URLSearchParams} params
+ * @param {any[]} scenes
+ */
+export async function embedTourStep(params, scenes) {
+  const name = params.get('tour') ?? '';
+  const result = await resolveTour(name, scenes);
+  if (!result.tour) return { name, errors: result.errors };
+  const tour = result.tour;
+  const asked = params.get('step') ?? '1';
+  const n = /^\d{1,4}$/.test(asked) ? Math.min(tour.steps.length, Math.max(1, Number(asked))) : 1;
+  const notes = n === Number(asked) ? [] : [`the tour ${quote(name)} has steps 1 to ${tour.steps.length}; showing step ${n}`];
+  const step = tour.steps[n - 1];
+  const rest = [...params].filter(([k]) => !['tour', 'step', 'scene'].includes(k));
+  const out = new URLSearchParams([['scene', step.scene], ...step.pairs, ...rest]);
+  return {
+    name,
+    number: n,
+    params: out,
+    messages: notes,
+    show(host) {
+      const view = stepView({ tour, store: runStore(name) });
+      view.decorate(host, step);
+      host.update([]); // the formulas fit the room the caption leaves
+      tourKeys({ v: () => view.reveal() });
+      return view;
     },
   };
 }
