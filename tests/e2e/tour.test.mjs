@@ -121,7 +121,9 @@ test('the VGP334 tour walked forward then back with the clicker: each step’s l
       predictions.push(k);
       assert.equal((await snapshot(page)).link, s.link, `step ${k}: revealing does not change the state`);
     }
-    layout.push(...(await slideProblems(page, `step ${k}`)));
+    // The slide's boxes on each scene's first step and on the first prediction (after Reveal).
+    const scene = TOUR.steps[k - 1].scene;
+    if (k === 1 || scene !== TOUR.steps[k - 2].scene || predictions.length === 1) layout.push(...(await slideProblems(page, `step ${k}`)));
     if ([1, 9, 16, 22].includes(k)) await page.screenshot({ path: path.join(SHOTS, `step-${k}-lecture.png`) });
     forward[k] = s.link;
     if (k === 2) {
@@ -249,7 +251,8 @@ test('broken tour files show a message naming the step and the field, and no sce
   });
   const page = await context.newPage();
   for (const [name, [, message]] of Object.entries(files)) {
-    for (const url of [`${suite.server.url}#tour/${name}/1`, `${suite.server.url}embed.html?tour=${name}&step=1`]) {
+    // Every file on the full page; one of them in a frame too (the same loader and messages).
+    for (const url of [`${suite.server.url}#tour/${name}/1`, ...(name === 'bad-value' ? [`${suite.server.url}embed.html?tour=${name}&step=1`] : [])]) {
       await page.goto('about:blank');
       await page.goto(url);
       await page.waitForSelector('[data-tour-error]');

@@ -50,7 +50,7 @@ export function tourFailure(name, errors) {
 export function runStore(name) {
   const key = `qp-tour-run:${name}`;
   let memory = null;
-  const fresh = () => ({ started: Date.now(), revealed: {}, counts: {}, stepStarted: Date.now() });
+  const fresh = () => ({ started: Date.now(), revealed: {}, counts: {} });
   const read = () => {
     try {
       const text = globalThis.localStorage?.getItem(key);
@@ -80,6 +80,10 @@ export function runStore(name) {
       return data;
     },
     restart: () => write(fresh()),
+    /** Takes the run another window sent (its localStorage copy may reach this one later). */
+    set(data) {
+      if (data && typeof data === 'object' && data.revealed && data.counts) write(data);
+    },
   };
 }
 
@@ -350,11 +354,13 @@ export function createTourPlayer({ scenes, settings, showScene, root, status }) 
   const windowId = Math.random().toString(36).slice(2);
   let settled = Promise.resolve();
   let lastScene = null; // the scene of the step shown last (a tween only within one scene)
+  let stepStarted = Date.now();
 
   const address = () => `#tour/${name}/${number}${presenter ? '?presenter=1' : ''}`;
   const post = (message) => {
     try {
-      channel?.postMessage({ ...message, tour: name, from: windowId });
+      // The run goes with every message: another window's localStorage copy may arrive later.
+      channel?.postMessage({ ...message, tour: name, from: windowId, run: store?.get() });
     } catch {
       // the other window is gone
     }
@@ -374,6 +380,7 @@ export function createTourPlayer({ scenes, settings, showScene, root, status }) 
     view = null;
     lastScene = null;
     delete document.documentElement.dataset.tour;
+    delete document.documentElement.dataset.tourPresenter;
   }
 
   /** Opens tour `tourName` at step `k` (the route `#tour/NAME/K`). */
@@ -403,7 +410,10 @@ export function createTourPlayer({ scenes, settings, showScene, root, status }) 
     channel = typeof BroadcastChannel === 'function' ? new BroadcastChannel(CHANNEL) : null;
     channel?.addEventListener('message', onMessage);
     stopKeys = tourKeys({ v: () => reveal(), p: () => openPresenter() });
-    if (presenter) presenterUi = presenterView();
+    if (presenter) {
+      document.documentElement.dataset.tourPresenter = '';
+      presenterUi = presenterView();
+    }
     else
       view = stepView({
         tour,
@@ -426,6 +436,7 @@ export function createTourPlayer({ scenes, settings, showScene, root, status }) 
     if (!m || m.tour !== name || m.from === windowId) return;
     if (m.kind === 'step' && Number.isInteger(m.step) && m.step !== number) go(m.step, { echo: false });
     else if (m.kind === 'run') {
+      store.set(m.run);
       view?.refresh();
       presenterUi?.show();
     } else if (m.kind === 'hello' && !presenter) post({ kind: 'step', step: number });
@@ -439,7 +450,9 @@ export function createTourPlayer({ scenes, settings, showScene, root, status }) 
     else status.textContent = '';
     const previous = number;
     number = wanted;
-    if (previous !== number) store.update((run) => (run.stepStarted = Date.now()));
+    // When this window came to the step (its own clock: both windows writing the run at once
+    // could undo each other's changes, as localStorage reaches the other window later).
+    if (previous !== number) stepStarted = Date.now();
     const token = ++seq;
     history.replaceState(null, '', address());
     if (echo) post({ kind: 'step', step: number });
@@ -523,7 +536,7 @@ export function createTourPlayer({ scenes, settings, showScene, root, status }) 
     };
     const tick = () => {
       const run = store.get();
-      time.textContent = `Run ${mmss(Date.now() - run.started)} · this step ${mmss(Date.now() - (run.stepStarted ?? run.started))}`;
+      time.textContent = `Run ${mmss(Date.now() - run.started)} · this step ${mmss(Date.now() - stepStarted)}`;
     };
     const timer = setInterval(tick, 1000);
     function stepBlock(s, label) {
@@ -586,8 +599,8 @@ export function createTourPlayer({ scenes, settings, showScene, root, status }) 
       const s = tour.steps[number - 1];
       body.replaceChildren(
         stepBlock(s, 'Now'),
-        predictionBlock(s),
         el('section', { class: 'presenter-notes' }, el('h3', {}, 'Notes'), el('p', {}, s.notes || '(no notes)')),
+        predictionBlock(s),
         stepBlock(tour.steps[number], 'Next'),
       );
       document.title = `Presenter · step ${number} · ${tour.title}`;
