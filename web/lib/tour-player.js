@@ -12,6 +12,7 @@ import { el, errorText } from './dom.js';
 import { catalogOf, validateTour, loadTourData } from './tour.js';
 import { readState, settingsState, SETTING_PARAMS, SETTING_NAMES, quote } from './state.js';
 import { prefersReducedMotion } from './canvas.js';
+import { SHIPPED_TOURS } from '../tours/index.js';
 
 /** How long a tween between two steps of one scene lasts, ms. */
 export const TWEEN_MS = 450;
@@ -24,7 +25,7 @@ const CHANNEL = 'quat-playground-tour';
  * @param {any[]} scenes
  */
 export async function resolveTour(name, scenes) {
-  const { data, error } = await loadTourData(name);
+  const { data, error } = await loadTourData(name, SHIPPED_TOURS);
   if (error) return { errors: [error] };
   const { tour, errors } = validateTour(data, catalogOf(scenes));
   return tour ? { tour: { ...tour, name } } : { errors };

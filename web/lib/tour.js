@@ -228,22 +228,20 @@ export function parseTourText(text) {
   }
 }
 
-/** The tours shipped with the playground (web/tours/*.json), each a lazily loaded chunk. */
-const SHIPPED = import.meta.glob?.('../tours/*.json', { import: 'default' }) ?? {};
-/** The names of the shipped tours. */
-export const shippedTours = () => Object.keys(SHIPPED).map((path) => path.replace(/^.*\/(.*)\.json$/, '$1'));
-
 /**
- * Loads tour `name`: a shipped one, else `tours/NAME.json` next to the page (a course
- * author's own file, fetched). Resolves to `{ data }` or `{ error }` (never rejects).
+ * Loads tour `name`: a shipped one (`shipped`: file name to loader, web/tours/index.js), else
+ * `tours/NAME.json` next to the page (a course author's own file, fetched). Resolves to
+ * `{ data }` or `{ error }` (never rejects).
  * @param {string} name
+ * @param {Record<string, () => Promise<any>>} [shipped]
  */
-export async function loadTourData(name) {
+export async function loadTourData(name, shipped = {}) {
   if (!TOUR_NAME.test(name)) return { error: `${quote(name)} is not a tour name (lower-case letters, digits and -, at most 40)` };
-  const shipped = SHIPPED[`../tours/${name}.json`];
-  if (shipped) {
+  const names = Object.keys(shipped).map((file) => file.replace(/^.*\/(.*)\.json$/, '$1'));
+  const load = shipped[`./${name}.json`];
+  if (load) {
     try {
-      return { data: structuredClone(await shipped()) };
+      return { data: structuredClone(await load()) };
     } catch (err) {
       return { error: `the tour ${quote(name)} could not be loaded: ${err instanceof Error ? err.message : String(err)}` };
     }
@@ -254,6 +252,9 @@ export async function loadTourData(name) {
   } catch (err) {
     return { error: `the tour file tours/${name}.json could not be fetched: ${err instanceof Error ? err.message : String(err)}` };
   }
-  if (!response.ok) return { error: `there is no tour ${quote(name)}: tours/${name}.json answered ${response.status}${response.status === 404 ? ' Not Found' : ''} (shipped tours: ${shippedTours().join(', ') || 'none'})` };
+  const known = `(the shipped tours: ${names.join(', ') || 'none'})`;
+  if (!response.ok) return { error: `there is no tour ${quote(name)}: tours/${name}.json answered ${response.status}${response.status === 404 ? ' Not Found' : ''} ${known}` };
+  // A host that answers every address with its index page.
+  if (/text\/html/i.test(response.headers.get('content-type') ?? '')) return { error: `there is no tour ${quote(name)}: the server sent an HTML page for tours/${name}.json, so the file is probably missing ${known}` };
   return parseTourText(await response.text());
 }
