@@ -99,6 +99,15 @@ test('the VGP334 tour walked forward then back with the clicker: each step’s l
     assert.equal(s.scene, TOUR.steps[k - 1].scene, `step ${k}: the scene`);
     assert.equal(s.caption, TOUR.steps[k - 1].caption, `step ${k}: the caption`);
     assert.deepEqual(s.linkMessages, [], `step ${k}: the step's state is shown without a message`);
+    // `lock`: the named controls are disabled (and only while the step is shown); `highlight`: rung.
+    const { lock = [], highlight = [] } = TOUR.steps[k - 1];
+    const marks = await page.evaluate(() => ({
+      locked: Array.from(document.querySelectorAll('[data-tour-locked]'), (e) => (e.matches('canvas') ? e.inert : e.disabled)),
+      rung: document.querySelectorAll('.tour-highlight').length,
+    }));
+    if (lock.length) assert.ok(marks.locked.length >= lock.length && marks.locked.every(Boolean), `step ${k}: ${lock} locked (${marks.locked})`);
+    else assert.equal(marks.locked.length, 0, `step ${k}: nothing stays locked from the step before`);
+    if (highlight.length) assert.ok(marks.rung >= highlight.length, `step ${k}: ${highlight} highlighted (${marks.rung} marks)`);
     if (TOUR.steps[k - 1].prediction) {
       const p = TOUR.steps[k - 1].prediction;
       const hide = p.hide ?? ['picture', 'formula', 'readouts'];
