@@ -113,6 +113,16 @@ const tour = createTourPlayer({
     current.host.root ??= root;
     return current.host;
   },
+  /** The tour shows its messages or the presenter view in place of the scene: unmount it. */
+  release: () => {
+    try {
+      current?.host?.unmount();
+    } catch (err) {
+      console.error(err);
+    }
+    current = null;
+    wanted = null;
+  },
 });
 
 function route() {

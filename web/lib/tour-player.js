@@ -338,9 +338,11 @@ function tourKeys(handlers) {
 /**
  * The full page's tour player. `showScene(id)` mounts a scene (app.js) and resolves to its host
  * (`{ root, instance, load, state, link, ... }`); `scenes` are the scene modules.
- * @param {{ scenes: any[], settings: any, showScene: (id: string) => Promise<any>, root: HTMLElement, status: HTMLElement }} options
+ * (`release()`, before the tour puts something else in `root`: its messages or the presenter
+ * view, unmounts the scene shown there).
+ * @param {{ scenes: any[], settings: any, showScene: (id: string) => Promise<any>, release?: () => void, root: HTMLElement, status: HTMLElement }} options
  */
-export function createTourPlayer({ scenes, settings, showScene, root, status }) {
+export function createTourPlayer({ scenes, settings, showScene, release = () => {}, root, status }) {
   let tour = null;
   let name = '';
   let number = 0;
@@ -397,6 +399,7 @@ export function createTourPlayer({ scenes, settings, showScene, root, status }) 
     const result = await resolveTour(tourName, scenes);
     if (token !== seq) return;
     if (!result.tour) {
+      release();
       root.replaceChildren(tourFailure(tourName, result.errors));
       root.dataset.scene = '';
       status.textContent = `The tour ${quote(tourName)} could not start (see the messages).`;
@@ -413,6 +416,7 @@ export function createTourPlayer({ scenes, settings, showScene, root, status }) 
     stopKeys = tourKeys({ v: () => reveal(), p: () => openPresenter() });
     if (presenter) {
       document.documentElement.dataset.tourPresenter = '';
+      release();
       presenterUi = presenterView();
     }
     else
