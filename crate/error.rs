@@ -38,6 +38,9 @@ pub enum MathError {
     NotPositive { what: String },
     /// A row or column index outside 0..=3.
     IndexOutOfRange { row: usize, col: usize },
+    /// The stereographic projection from −1 sends −1 (and the points a hair from it) to
+    /// infinity.
+    ProjectionPoint,
 }
 
 impl fmt::Display for MathError {
@@ -75,6 +78,10 @@ impl fmt::Display for MathError {
             MathError::IndexOutOfRange { row, col } => write!(
                 f,
                 "matrix entry ({row}, {col}) does not exist: row and column go from 0 to 3"
+            ),
+            MathError::ProjectionPoint => write!(
+                f,
+                "q = -1 is the projection point: the stereographic projection s(q) = (x, y, z)/(1 + w) divides by 1 + w = 0, so its image is at infinity; use any other unit quaternion"
             ),
         }
     }

@@ -6,7 +6,7 @@
 //! column vectors (`v' = M v`); right-handed; `pq` applies `q` first when rotating.
 //!
 //! The math modules ([`complex`], [`quaternion`], [`rotation`], [`matrix`], [`euler`],
-//! [`interpolation`], [`scene`], and the f32 batch kernels [`batch`]) have no web types and are tested natively and in the browser.
+//! [`interpolation`], [`stereographic`], [`scene`], and the f32 batch kernels [`batch`]) have no web types and are tested natively and in the browser.
 
 pub mod batch;
 pub mod bindings;
@@ -23,5 +23,6 @@ pub mod renderer;
 pub mod rotation;
 pub mod scene;
 pub mod scenes;
+pub mod stereographic;
 
 pub use error::{MathError, MathResult};
