@@ -331,6 +331,25 @@ impl Quaternion {
         Ok(array(&[v.x, v.y, v.z]))
     }
 
+    /// The stereographic projection from −1 of `q / |q|`: `[x, y, z] / (1 + w)` (the
+    /// hypersphere scene's view). 1 goes to `[0, 0, 0]`, i to `[1, 0, 0]`, the rotation by theta
+    /// about the unit axis a to `tan(theta/4) a`. Throws for the zero quaternion and for
+    /// `q / |q| = -1`, the projection point (its image is at infinity).
+    pub fn stereographic(&self) -> Result<Array, JsError> {
+        let p = crate::stereographic::stereographic(self.0).map_err(js)?;
+        Ok(array(&[p.x, p.y, p.z]))
+    }
+
+    /// The unit quaternion whose stereographic projection is `(x, y, z)`:
+    /// `((1 - |p|^2), 2p) / (1 + |p|^2)`; every finite point has one (far points come back near
+    /// −1). Throws for NaN or Infinity.
+    #[wasm_bindgen(js_name = fromStereographic)]
+    pub fn from_stereographic(x: f64, y: f64, z: f64) -> Result<Quaternion, JsError> {
+        crate::stereographic::from_stereographic(vector("the point", x, y, z)?)
+            .map(Quaternion)
+            .map_err(js)
+    }
+
     /// The lecture's 4x4 matrix `P` of this quaternion `p`, with `pq = P q`: 16 numbers row by row.
     #[wasm_bindgen(js_name = leftMatrix)]
     pub fn left_matrix(&self) -> Array {
