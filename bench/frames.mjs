@@ -26,7 +26,7 @@ import { pathToFileURL } from 'node:url';
  * What each scene shows while it moves, where its defaults stand still: a patch for its
  * `setState` before the frames are measured (the others are measured in their defaults).
  */
-export const MOVING = { gimbal: { interpolate: true, t: 0.35 } };
+export const MOVING = { gimbal: { interpolate: true, t: 0.35 }, hypersphere: { play: true, t: 0.3 } };
 
 const percentile = (values, p) => {
   const s = [...values].sort((a, b) => a - b);

@@ -226,9 +226,10 @@ pub fn projected_pieces(points: &[DQuat], reach: f64) -> Vec<Vec<DVec3>> {
     // continues into the first.
     let closed = points.len() >= 3 && (points[0] - points[points.len() - 1]).length() < 1e-12;
     if closed && ends == [true, true] && pieces.len() >= 2 {
-        let mut joined = pieces.pop().expect("two pieces");
-        joined.extend_from_slice(&pieces[0][1..]);
-        pieces[0] = joined;
+        if let Some(mut joined) = pieces.pop() {
+            joined.extend_from_slice(&pieces[0][1..]);
+            pieces[0] = joined;
+        }
     }
     pieces
 }
@@ -285,8 +286,7 @@ pub fn screen_runs(
             points.push([s.x, s.y]);
             depths.push(depth);
             if points.len() == run + 1 {
-                let last = *points.last().expect("a point");
-                let last_depth = *depths.last().expect("a depth");
+                let (last, last_depth) = ([s.x, s.y], depth);
                 flush(&mut points, &mut depths);
                 points.push(last);
                 depths.push(last_depth);

@@ -6,7 +6,7 @@
 # module's size, raw and gzip -9.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SCENES=(complex algebra axis-angle conventions slerp gimbal pros-cons calculator benchmark)
+SCENES=(complex algebra axis-angle conventions slerp gimbal pros-cons calculator benchmark hypersphere)
 for id in "${SCENES[@]}"; do
 	wasm="web/pkg-scenes/$id/${id}_bg.wasm"
 	if [[ ! -f "$wasm" || -n "$(find crate kernels Cargo.toml Cargo.lock "$0" -newer "$wasm" -print -quit)" ]]; then

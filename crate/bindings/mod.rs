@@ -39,6 +39,8 @@ pub mod conventions;
 mod convert;
 #[cfg(feature = "scene-gimbal")]
 pub mod gimbal;
+#[cfg(feature = "scene-hypersphere")]
+pub mod hypersphere;
 pub mod js;
 #[cfg(feature = "scene-pros-cons")]
 pub mod pros_cons;
@@ -72,6 +74,8 @@ pub use conventions::ConventionsScene;
 pub(crate) use convert::{array, finite_all, js, vector};
 #[cfg(feature = "scene-gimbal")]
 pub use gimbal::GimbalScene;
+#[cfg(feature = "scene-hypersphere")]
+pub use hypersphere::HypersphereScene;
 #[cfg(feature = "scene-pros-cons")]
 pub use pros_cons::ProsConsScene;
 #[cfg(feature = "scene-slerp")]

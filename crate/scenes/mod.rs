@@ -13,6 +13,7 @@ pub mod calculator;
 pub mod complex;
 pub mod conventions;
 pub mod gimbal;
+pub mod hypersphere;
 pub mod pros_cons;
 pub mod slerp;
 

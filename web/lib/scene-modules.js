@@ -23,6 +23,7 @@ const MODULES = {
   'pros-cons': [() => import('../pkg-scenes/pros-cons/pros-cons.js'), new URL('../pkg-scenes/pros-cons/pros-cons_bg.wasm', import.meta.url).href],
   calculator: [() => import('../pkg-scenes/calculator/calculator.js'), new URL('../pkg-scenes/calculator/calculator_bg.wasm', import.meta.url).href],
   benchmark: [() => import('../pkg-scenes/benchmark/benchmark.js'), new URL('../pkg-scenes/benchmark/benchmark_bg.wasm', import.meta.url).href],
+  hypersphere: [() => import('../pkg-scenes/hypersphere/hypersphere.js'), new URL('../pkg-scenes/hypersphere/hypersphere_bg.wasm', import.meta.url).href],
 };
 
 /** @type {Map<string, Promise<any>>} */
