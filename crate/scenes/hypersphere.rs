@@ -40,7 +40,7 @@ pub const REACH: f64 = 2.8;
 /// Samples of a full circle of S³ (the default density).
 pub const SAMPLES: usize = 72;
 /// Segments per stroke: each run of a curve sorts with its own depth.
-const RUN: usize = 12;
+const RUN: usize = 18;
 /// Points nearer the camera than this (world units) are not drawn.
 const NEAR: f64 = 0.6;
 /// How fast Play sweeps `t`: from 0 to 1 in 4 s, then back.
@@ -347,6 +347,8 @@ impl HypersphereScene {
         };
         let mut pen = Pen {
             camera: &self.camera,
+            action: self.action,
+            mt: self.m_t(),
             width: view.width,
             height: view.height,
             e,
@@ -364,7 +366,7 @@ impl HypersphereScene {
             let points: Vec<DQuat> = circle
                 .sample(samples)
                 .into_iter()
-                .map(|p| self.moved(p))
+                .map(|p| pen.moved(p))
                 .collect();
             pen.curve(&points, Paint::stroke(CIRCLE_COLOR, 2.2), 0.0);
         }
@@ -418,7 +420,7 @@ impl HypersphereScene {
             let points: Vec<DQuat> = (0..=samples)
                 .map(|i| {
                     let t = TAU * i as f64 / samples as f64;
-                    self.moved(pole * t.cos() + side * t.sin())
+                    pen.moved(pole * t.cos() + side * t.sin())
                 })
                 .collect();
             pen.curve(&points, paint, 0.0);
@@ -427,7 +429,7 @@ impl HypersphereScene {
             let points: Vec<DQuat> = (0..=samples)
                 .map(|i| {
                     let u = TAU * i as f64 / samples as f64;
-                    self.moved(pole * theta.cos() + (a * u.cos() + b * u.sin()) * theta.sin())
+                    pen.moved(pole * theta.cos() + (a * u.cos() + b * u.sin()) * theta.sin())
                 })
                 .collect();
             pen.curve(&points, paint, 0.0);
@@ -462,7 +464,7 @@ impl HypersphereScene {
         let ring_points: Vec<DQuat> = ring
             .sample(samples)
             .into_iter()
-            .map(|p| self.moved(p))
+            .map(|p| pen.moved(p))
             .collect();
         pen.curve(&ring_points, paint, 0.0);
         let line = GreatCircle { a: IDENTITY, b: u };
@@ -470,14 +472,14 @@ impl HypersphereScene {
             let points: Vec<DQuat> = line
                 .sample(samples)
                 .into_iter()
-                .map(|p| self.moved(p))
+                .map(|p| pen.moved(p))
                 .collect();
             pen.curve(&points, paint, 0.0);
         }
         // The arrows: the direction of travel of a point under a little more of m.
         let step = exp_axis(axis, 0.02 * angle.signum());
         let mut arrow = |p: DQuat| {
-            let here = self.moved(p);
+            let here = pen.moved(p);
             let ahead = self.action.apply(hamilton_product(self.m_t(), step), p);
             let (Ok(a), Ok(b)) = (stereographic(here), stereographic(ahead)) else {
                 return;
@@ -518,7 +520,7 @@ impl HypersphereScene {
             let points: Vec<DQuat> = circle
                 .sample(samples)
                 .into_iter()
-                .map(|p| self.moved(p))
+                .map(|p| pen.moved(p))
                 .collect();
             pen.curve(&points, Paint::stroke(color, 1.6), 0.0);
         }
@@ -656,6 +658,9 @@ fn hue(h: f64) -> Rgb {
 /// What one frame is drawn with: the camera, the viewport and the shapes so far.
 struct Pen<'a> {
     camera: &'a Camera,
+    /// The action and `m^t`, computed once per frame.
+    action: Action,
+    mt: DQuat,
     width: f64,
     height: f64,
     e: f64,
@@ -663,6 +668,11 @@ struct Pen<'a> {
 }
 
 impl Pen<'_> {
+    /// `act(m^t, p)`.
+    fn moved(&self, p: DQuat) -> DQuat {
+        self.action.apply(self.mt, p)
+    }
+
     fn visible(&self, p: DVec3) -> Option<[f64; 3]> {
         if !p.is_finite() || self.camera.distance - self.camera.to_view(p).z <= NEAR {
             return None;
