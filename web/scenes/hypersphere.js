@@ -29,6 +29,8 @@ const moving = new WeakMap();
 /** CSS pixels per arrow key press (Shift: the kit's orbit instead). */
 const NUDGE = 6;
 const KEYS = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+/** A preset that plays t from 0 (the kit pauses before a preset; this plays once it is applied). */
+const playing = (patch) => (kit) => (queueMicrotask(() => kit.loop.play()), { ...patch, t: 0 });
 
 function local(kit, e) {
   const rect = kit.ui.canvas.getBoundingClientRect();
@@ -124,11 +126,11 @@ export default defineScene({
     ['q = i (on the unit sphere)', { q: [0, 1, 0, 0], t: 0 }, 'i'],
     ['q = j', { q: [0, 0, 1, 0], t: 0 }, 'j'],
     ['The reference spheres', { q: [0.5, 0.5, -0.5, 0.5], t: 0, ijk: true, '1ij': true, '1ik': true, '1jk': true, circle: false, fibres: false, paths: false }, 'spheres'],
-    ['Multiply by i on the left', { q: [0, 0, 1, 0], m: [0, 1, 0, 0], mode: 'left', t: 0, ijk: true, '1ij': false, '1ik': false, '1jk': false, circle: true, fibres: false, paths: false, play: true }, 'left-i'],
-    ['Multiply by j on the right', { q: [0, 1, 0, 0], m: [0, 0, 1, 0], mode: 'right', t: 0, ijk: true, '1ij': false, '1ik': false, '1jk': false, circle: true, fibres: false, paths: false, play: true }, 'right-j'],
-    ['Rotation m p m*, 90° about z', { q: [0, 1, 0, 0], m: [H, 0, 0, H], mode: 'rotation', t: 0, ijk: true, '1ij': true, circle: true, play: true }, 'rotation'],
+    ['Multiply by i on the left', playing({ q: [0, 0, 1, 0], m: [0, 1, 0, 0], mode: 'left', ijk: true, '1ij': false, '1ik': false, '1jk': false, circle: true, fibres: false, paths: false }), 'left-i'],
+    ['Multiply by j on the right', playing({ q: [0, 1, 0, 0], m: [0, 0, 1, 0], mode: 'right', ijk: true, '1ij': false, '1ik': false, '1jk': false, circle: true, fibres: false, paths: false }), 'right-j'],
+    ['Rotation m p m*, 90° about z', playing({ q: [0, 1, 0, 0], m: [H, 0, 0, H], mode: 'rotation', ijk: true, '1ij': true, circle: true }), 'rotation'],
     ['slerp, nlerp, lerp', { paths: true, t: 0, start: [0, 0, 1, 30 * DEG], end: [1, 1, 0, 150 * DEG], '1ij': false, '1ik': false, '1jk': false }, 'paths'],
-    ['Hopf fibres', { fibres: true, m: [0, 1, 0, 0], mode: 'left', t: 0, ijk: false, '1ij': false, '1ik': false, '1jk': false, circle: false, paths: false, play: true }, 'fibres'],
+    ['Hopf fibres', playing({ fibres: true, m: [0, 1, 0, 0], mode: 'left', ijk: false, '1ij': false, '1ik': false, '1jk': false, circle: false, paths: false }), 'fibres'],
   ],
   /** A press on q's dot drags q (through the inverse projection); elsewhere it orbits. */
   dragStart(kit, e) {
@@ -160,7 +162,8 @@ export default defineScene({
   formula: (r, f, s) => [
     `s(q) = \\frac{(x,\\ y,\\ z)}{1 + w},\\quad q = ${f.tex.labeledQuaternion(r.q, 3)}`,
     `s(q) = ${point(r.s, f)}`,
-    `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{a}\\sin\\tfrac{\\theta}{2}\\right):\\ \\mathbf{a} = ${f.tex.vector(r.axis, 3)},\\ \\theta = ${f.tex.angle(r.angle)},\\ \\tan\\tfrac{\\theta}{4} = ${f.tex.number(r.tanQuarter, 3)}`,
+    `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{a}\\sin\\tfrac{\\theta}{2}\\right):\\ \\mathbf{a} = ${f.tex.vector(r.axis, 3)},\\ \\theta = ${f.tex.angle(r.angle)}`,
+    `|s(q)| = \\tan\\tfrac{\\theta}{4} = ${f.tex.number(r.tanQuarter, 3)}`,
     `s(-q) = -\\frac{s}{|s|^2} = ${point(r.sNeg, f)}`,
     `m = ${f.tex.labeledQuaternion(r.m, 3)},\\quad m^{${f.tex.number(r.t, 2)}} = ${f.tex.labeledQuaternion(r.mt, 3)}`,
     `${PRODUCT_TEX[s.mode]} = ${f.tex.labeledQuaternion(r.product, 3)},\\quad s = ${point(r.productS, f)}`,
