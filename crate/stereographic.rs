@@ -274,7 +274,7 @@ pub fn screen_runs(
         for p in piece {
             let view = camera.to_view(*p);
             let depth = camera.distance - view.z;
-            if !(depth > near) {
+            if depth.is_nan() || depth <= near {
                 flush(&mut points, &mut depths);
                 continue;
             }

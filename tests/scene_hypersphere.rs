@@ -164,7 +164,7 @@ fn no_nan_or_infinite_coordinate_for_q_near_minus_one() {
                     sphere_1jk: Some(true),
                     paths: Some(true),
                     fibres: Some(true),
-                    start: Some([1.0, 0.0, 0.0, 6.283185307]),
+                    start: Some([1.0, 0.0, 0.0, 6.3]),
                     ..Default::default()
                 });
                 let drawn = s.frame(&VIEW).expect("a picture");

@@ -545,7 +545,7 @@ impl HypersphereScene {
             .filter_map(|q| raw_projection(q).filter(|p| p.length() <= REACH))
             .collect();
         pen.pieces(
-            &[chord.clone()],
+            std::slice::from_ref(&chord),
             Paint::stroke(PATH_COLORS[2], 1.8).dashed(),
             0.0,
         );
@@ -760,7 +760,7 @@ impl Pen<'_> {
         };
         let (dx, dy) = (pb[0] - pa[0], pb[1] - pa[1]);
         let length = dx.hypot(dy);
-        if !(length > 1e-9) {
+        if length.is_nan() || length <= 1e-9 {
             return;
         }
         let size = 11.0 * self.e;
