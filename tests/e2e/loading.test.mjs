@@ -131,6 +131,8 @@ describe('loading order of the built pages', () => {
 });
 
 /** The built file of each request (its name under assets/) gzipped by gzip -9, in bytes. */
+// Vite names a built file name-HASH.ext with an 8-character hash that may itself hold a '-'
+// (hypersphere_bg-CL-EdtMQ.wasm), so the hash is taken off by its length.
 const gzipBytes = (file) => zlib.gzipSync(fs.readFileSync(path.join(DIST, 'assets', file)), { level: 9 }).length;
 const BUDGET = 65_536;
 const SCENE_IDS = ['complex', 'algebra', 'axis-angle', 'hypersphere', 'conventions', 'slerp', 'gimbal', 'pros-cons', 'calculator', 'benchmark'];
@@ -151,7 +153,7 @@ describe('a light first module: each scene loads only its own WebAssembly', () =
         await page.waitForFunction(() => window.__firstFrame > 0);
         const { firstFrame, entries } = await resources(page);
         const before = entries.filter((e) => e.file.endsWith('.wasm') && e.start <= firstFrame);
-        assert.deepEqual(before.map((e) => e.file.replace(/-[^-]+\.wasm$/, '')), [`${id}_bg`], `${id}: the .wasm requests before the first frame (${firstFrame.toFixed(0)} ms): ${JSON.stringify(before)}`);
+        assert.deepEqual(before.map((e) => e.file.replace(/-[\w-]{8}\.wasm$/, '')), [`${id}_bg`], `${id}: the .wasm requests before the first frame (${firstFrame.toFixed(0)} ms): ${JSON.stringify(before)}`);
         assert.ok(before[0].end <= firstFrame, `${id}: the module arrived before the first frame`);
         const gz = gzipBytes(before[0].file);
         assert.ok(gz <= BUDGET, `${id}: ${before[0].file} is ${gz} bytes gzipped, over the budget of ${BUDGET} by ${gz - BUDGET}`);
@@ -166,7 +168,7 @@ describe('a light first module: each scene loads only its own WebAssembly', () =
     const { context, page, problems } = await open(`${site.url}index.html#slerp?play=0`);
     try {
       await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
-      const wasmFiles = async () => (await resources(page)).entries.filter((e) => e.file.endsWith('.wasm')).map((e) => e.file.replace(/-[^-]+\.wasm$/, ''));
+      const wasmFiles = async () => (await resources(page)).entries.filter((e) => e.file.endsWith('.wasm')).map((e) => e.file.replace(/-[\w-]{8}\.wasm$/, ''));
       assert.deepEqual(await wasmFiles(), ['slerp_bg'], 'index.html#slerp fetches slerp\'s module only');
       // The sidebar lists every scene before any module is loaded beyond the first.
       assert.equal(await page.locator('#scene-nav a').count(), SCENE_IDS.length, 'the sidebar lists all the scenes');
