@@ -268,25 +268,34 @@ pub fn screen_runs(
         }
         depths.clear();
     };
+    // Camera::project's formula with the view rotation computed once (not per point):
+    // v' = v + 2w (u x v) + 2u x (u x v) for the unit view quaternion (w, u).
+    let turn = camera.view();
+    let (w, u) = (turn.w, DVec3::new(turn.x, turn.y, turn.z));
+    let focal = 0.5 * width.min(height) / (0.5 * camera.fov).tan();
     for piece in pieces {
         let mut points = Vec::with_capacity(run + 1);
         let mut depths = Vec::with_capacity(run + 1);
         for p in piece {
-            let view = camera.to_view(*p);
+            let t = 2.0 * u.cross(*p);
+            let view = *p + w * t + u.cross(t);
             let depth = camera.distance - view.z;
             if depth.is_nan() || depth <= near {
                 flush(&mut points, &mut depths);
                 continue;
             }
-            let s = camera.project(*p, width, height);
-            if !(s.x.is_finite() && s.y.is_finite()) {
+            let s = [
+                0.5 * width + focal * view.x / depth,
+                0.5 * height - focal * view.y / depth,
+            ];
+            if !(s[0].is_finite() && s[1].is_finite()) {
                 flush(&mut points, &mut depths);
                 continue;
             }
-            points.push([s.x, s.y]);
+            points.push(s);
             depths.push(depth);
             if points.len() == run + 1 {
-                let (last, last_depth) = ([s.x, s.y], depth);
+                let (last, last_depth) = (s, depth);
                 flush(&mut points, &mut depths);
                 points.push(last);
                 depths.push(last_depth);

@@ -323,3 +323,23 @@ fn the_paths_start_and_end_are_the_slerp_scenes() {
     let own = HypersphereScene::defaults();
     assert_eq!((own.start, own.end), (slerp.start, slerp.end));
 }
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_axes_are_a_kept_layer_and_the_layers_are_the_whole_frame() {
+    use quaternion_playground::picture::flatten;
+    let mut s = HypersphereScene::default();
+    s.advance(0.7).expect("finite");
+    let layers = s.layers(&VIEW, &|_, _| false).expect("a picture");
+    assert_eq!(layers.len(), 2);
+    assert!(layers[0].key.is_some() && layers[1].key.is_none(), "kept, then live");
+    assert_eq!(flatten(layers), s.frame(&VIEW).expect("a picture"));
+    // A renderer that still has the axes gets no shapes for them.
+    let layers = s.layers(&VIEW, &|i, _| i == 0).expect("a picture");
+    assert!(layers[0].drawn.is_empty());
+    // Play moves t, not the camera: the key stays; an orbit changes it.
+    let key = s.still_key();
+    s.advance(0.5).expect("finite");
+    assert_eq!(s.still_key(), key);
+    s.camera.orbit(0.1, 0.0).expect("finite");
+    assert_ne!(s.still_key(), key);
+}

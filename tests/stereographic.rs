@@ -445,6 +445,25 @@ fn screen_runs_are_finite_and_carry_a_depth_each() {
             .iter()
             .all(|p| p[0].is_finite() && p[1].is_finite()));
     }
+    // Each point where the camera puts it (Camera::project, the oracle for the per-run formula).
+    let inside: Vec<DVec3> = (0..=40)
+        .map(|k| DVec3::new(0.3, 0.2, -20.0 + k as f64))
+        .filter(|p| camera.distance - camera.to_view(*p).z > 0.5)
+        .collect();
+    let drawn: Vec<[f64; 2]> = runs.iter().flat_map(|r| r.points.clone()).collect();
+    let mut expected: Vec<[f64; 2]> = Vec::new();
+    for (i, p) in inside.iter().enumerate() {
+        let s = camera.project(*p, 640.0, 480.0);
+        expected.push([s.x, s.y]);
+        // A run's last point starts the next run too.
+        if i > 0 && i % 8 == 0 && i + 1 < inside.len() {
+            expected.push([s.x, s.y]);
+        }
+    }
+    assert_eq!(drawn.len(), expected.len());
+    for (d, e) in drawn.iter().zip(&expected) {
+        assert_all_close("screen point", d, e, 1e-9);
+    }
     // Runs join end to end: a run starts where the one before ended (the points in front of
     // the camera are one piece here).
     for w in runs.windows(2) {

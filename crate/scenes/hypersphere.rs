@@ -21,7 +21,9 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{finite, MathError, MathResult};
 use crate::interpolation::{lerp, nlerp, slerp, Path};
-use crate::picture::{sort_far_to_near, Align, Drawn, Paint, Rgb, Shape, Viewport, BACKGROUND};
+use crate::picture::{
+    sort_far_to_near, Align, Drawn, Layer, LayerKey, Paint, Rgb, Shape, Viewport, BACKGROUND,
+};
 use crate::quaternion::{
     check_finite, components, conjugate, from_vector, hamilton_product, normalize, pow, quaternion,
     vector_part, I, IDENTITY, J, K,
@@ -335,17 +337,44 @@ impl HypersphereScene {
         self.drag_to(x + dx, y + dy, width, height)
     }
 
-    /// The primitives of one frame on `view`, far to near (see the module's doc).
+    /// The primitives of one frame on `view`, far to near (see the module's doc): the still
+    /// part (the axes and their labels) under the moving part.
     ///
     /// Errors: a viewport that is not positive and finite.
     pub fn frame(&self, view: &Viewport) -> MathResult<Vec<Drawn>> {
+        let mut drawn = self.still(view)?;
+        drawn.extend(self.moving(view)?);
+        Ok(drawn)
+    }
+
+    /// The inputs of [`Self::still`]: the camera (the viewport is the painter's to check).
+    pub fn still_key(&self) -> LayerKey {
+        LayerKey::default().with_all(&[
+            self.camera.yaw,
+            self.camera.pitch,
+            self.camera.distance,
+            self.camera.fov,
+        ])
+    }
+
+    /// The part of the picture that only the camera moves: the faint axes and the labels 1, i,
+    /// j, k, far to near.
+    pub fn still(&self, view: &Viewport) -> MathResult<Vec<Drawn>> {
+        let mut pen = self.pen(view)?;
+        self.axes(&mut pen);
+        let mut drawn = pen.drawn;
+        sort_far_to_near(&mut drawn);
+        Ok(drawn)
+    }
+
+    fn pen(&self, view: &Viewport) -> MathResult<Pen<'_>> {
         crate::scene::check_viewport(view.width, view.height, view.pixel_ratio)?;
         let e = if view.emphasis.is_finite() {
             view.emphasis.clamp(0.5, 4.0)
         } else {
             1.0
         };
-        let mut pen = Pen {
+        Ok(Pen {
             camera: &self.camera,
             action: self.action,
             mt: self.m_t(),
@@ -353,8 +382,12 @@ impl HypersphereScene {
             height: view.height,
             e,
             drawn: Vec::with_capacity(256),
-        };
-        self.axes(&mut pen);
+        })
+    }
+
+    /// The part of the picture that q, m, t and the options move, far to near.
+    pub fn moving(&self, view: &Viewport) -> MathResult<Vec<Drawn>> {
+        let mut pen = self.pen(view)?;
         let samples = SAMPLES;
         for (index, (_, n)) in SPHERES.iter().enumerate() {
             if self.spheres[index] {
@@ -970,6 +1003,24 @@ impl crate::scenes::Scene for HypersphereScene {
 
     fn frame(&self, view: &Viewport) -> MathResult<Vec<Drawn>> {
         HypersphereScene::frame(self, view)
+    }
+
+    /// The axes and their labels as a kept layer (redrawn when the camera turns), the rest live.
+    fn layers(
+        &self,
+        view: &Viewport,
+        kept: &dyn Fn(usize, LayerKey) -> bool,
+    ) -> MathResult<Vec<Layer>> {
+        let key = self.still_key();
+        let still = if kept(0, key) {
+            Vec::new()
+        } else {
+            self.still(view)?
+        };
+        Ok(vec![
+            Layer::kept(key, still),
+            Layer::live(self.moving(view)?),
+        ])
     }
 
     fn camera_mut(&mut self) -> Option<&mut Camera> {
