@@ -331,7 +331,10 @@ fn the_axes_are_a_kept_layer_and_the_layers_are_the_whole_frame() {
     s.advance(0.7).expect("finite");
     let layers = s.layers(&VIEW, &|_, _| false).expect("a picture");
     assert_eq!(layers.len(), 2);
-    assert!(layers[0].key.is_some() && layers[1].key.is_none(), "kept, then live");
+    assert!(
+        layers[0].key.is_some() && layers[1].key.is_none(),
+        "kept, then live"
+    );
     assert_eq!(flatten(layers), s.frame(&VIEW).expect("a picture"));
     // A renderer that still has the axes gets no shapes for them.
     let layers = s.layers(&VIEW, &|i, _| i == 0).expect("a picture");
