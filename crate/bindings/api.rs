@@ -68,7 +68,8 @@ pub(crate) fn index(what: &str, value: f64) -> Result<usize, JsError> {
         Ok(value as usize)
     } else {
         Err(JsError::new(&format!(
-            "that matrix entry does not exist: the {what} index must be an integer from 0 to 3, not {value}"
+            "that matrix entry does not exist: the {what} index must be an integer from 0 to 3, not {}",
+            crate::decimal::display(value)
         )))
     }
 }

@@ -144,7 +144,8 @@ impl QuaternionBatch {
     pub fn new(capacity: f64) -> Result<QuaternionBatch, JsError> {
         if !(capacity.fract() == 0.0 && (1.0..=MAX_CAPACITY as f64).contains(&capacity)) {
             return Err(JsError::new(&format!(
-                "the capacity must be a whole number from 1 to {MAX_CAPACITY}, not {capacity}"
+                "the capacity must be a whole number from 1 to {MAX_CAPACITY}, not {}",
+                crate::decimal::display(capacity)
             )));
         }
         let c = capacity as usize;
@@ -220,7 +221,8 @@ impl QuaternionBatch {
             Ok(n as usize)
         } else {
             Err(JsError::new(&format!(
-                "n = {n} items cannot be processed: n must be a whole number from 0 to this batch's capacity, {} (make a larger QuaternionBatch for more)",
+                "n = {} items cannot be processed: n must be a whole number from 0 to this batch's capacity, {} (make a larger QuaternionBatch for more)",
+                crate::decimal::display(n),
                 self.capacity
             )))
         }

@@ -150,7 +150,10 @@ impl BarChart {
             return out;
         }
         let margin = 12.0;
-        let row = ((height - 2.0 * margin) / rows).clamp(8.0, 40.0 * emphasis);
+        // max/min, not clamp: see complex.rs (clamp's panic message brings the float printing).
+        let row = ((height - 2.0 * margin) / rows)
+            .max(8.0)
+            .min(40.0 * emphasis);
         let label_width = (width * 0.34).min(260.0 * emphasis);
         let numbers_width = (width * 0.22).min(190.0 * emphasis);
         let track_x = margin + label_width;

@@ -551,8 +551,10 @@ impl ComplexScene {
         height: f64,
     ) -> MathResult<()> {
         check_viewport(width, height, 1.0)?;
-        let x = finite("the pointer x", x)?.clamp(0.0, width);
-        let y = finite("the pointer y", y)?.clamp(0.0, height);
+        // max/min, not clamp: clamp with bounds not known at compile time keeps its panic message,
+        // which prints the bounds with {:?} and so brings Rust's float printing into the module.
+        let x = finite("the pointer x", x)?.max(0.0).min(width);
+        let y = finite("the pointer y", y)?.max(0.0).min(height);
         let z = self.snap(self.to_plane(x, y, width, height));
         self.put(which, z)?;
         self.selected = which;
@@ -1096,8 +1098,8 @@ impl crate::scenes::Scene for ComplexScene {
 /// always at different radii (at least 10 pixels apart, growing outwards in that order).
 pub fn arc_radii(len1: f64, len2: f64, len_product: f64, emphasis: f64) -> (f64, f64, f64) {
     let gap = 10.0 * emphasis.max(1.0);
-    let rho1 = (0.5 * len1).clamp(14.0, 40.0 * emphasis);
-    let rho2 = (0.5 * len2).clamp(14.0, 56.0 * emphasis).max(rho1 + gap);
+    let rho1 = (0.5 * len1).max(14.0).min(40.0 * emphasis);
+    let rho2 = (0.5 * len2).max(14.0).min(56.0 * emphasis).max(rho1 + gap);
     let rho3 = (0.5 * len_product).max(rho2 + gap);
     (rho1, rho2, rho3)
 }
