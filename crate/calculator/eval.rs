@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 
 use glam::DVec3;
 
-use super::ast::{BinaryOp, Expr, ExprKind, Program, Statement, Unit};
+use super::ast::{number_text, BinaryOp, Expr, ExprKind, Program, Statement, Unit};
 use super::error::{CalcError, Span};
 use super::lexer::clip;
 use super::limits::{MAX_EXPONENT, MAX_STEPS};
@@ -452,6 +452,20 @@ impl Evaluator {
                 let (a, t) = arg(2)?;
                 let t = self.real_arg(name, "t", a, &t)?;
                 Value::quaternion(slerp(q, p1.q, t, Path::Shortest).map_err(core)?)
+            }
+            "cos" | "sin" | "tan" | "acos" | "asin" | "atan" => {
+                let x = self.real_arg(name, "x", arg(0)?.0, &first)?;
+                if matches!(name, "acos" | "asin") && !(-1.0..=1.0).contains(&x) {
+                    return Err(error(e, format!("{name} needs a number from -1 to 1, but this is {}", number_text(x))));
+                }
+                Value::real(match name {
+                    "cos" => x.cos(),
+                    "sin" => x.sin(),
+                    "tan" => x.tan(),
+                    "acos" => x.acos(),
+                    "asin" => x.asin(),
+                    _ => x.atan(),
+                })
             }
             "deg" => Value::real(self.real_arg(name, "angle", arg(0)?.0, &first)?.to_degrees()),
             "rad" => Value::real(self.real_arg(name, "angle", arg(0)?.0, &first)?.to_radians()),

@@ -3,6 +3,7 @@
 #![allow(dead_code)]
 
 pub mod contract;
+pub mod exercise;
 
 use glam::{DMat4, DQuat, DVec3};
 use quaternion_playground::picture::{Drawn, Shape};
