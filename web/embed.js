@@ -11,7 +11,8 @@
 //   { type: 'quat-playground:state', id, scene, state, link, messages }
 // and posts { type: 'quat-playground:ready', scene } to them when it has started, and
 // { type: 'quat-playground:resize', height } (CSS pixels) whenever the height of its content
-// changes, so that the host can size the frame. Every other message is ignored.
+// changes, so that the host can size the frame, and { type: 'quat-playground:attempt', scene,
+// attempt } for each graded exercise answer (scenes/exercise.js). Every other message is ignored.
 //
 // `compact=1` shows the picture, the formula and the controls only (no intro, share buttons,
 // presets or readout list). If the core cannot load, the frame says why and how to fix it
@@ -22,7 +23,7 @@ import { createSettings } from './lib/settings.js';
 import { hostScene, takeCompact } from './lib/host.js';
 import { loadFailure } from './lib/load-core.js';
 import { quote } from './lib/state.js';
-import { parseOrigins, controlMessage, statePairs } from './lib/messages.js';
+import { parseOrigins, controlMessage, statePairs, attemptMessage } from './lib/messages.js';
 import { SCENES } from './scenes/index.js';
 import { formulasTypeset } from './lib/formula.js';
 import { startOffline } from './lib/offline.js';
@@ -110,6 +111,17 @@ async function main() {
     }
   }
   postHeight(origins);
+  // A graded exercise attempt (scenes/exercise.js): to the allow-listed origins only.
+  root.addEventListener('quat-playground:attempt', (event) => {
+    const message = attemptMessage(/** @type {CustomEvent} */ (event).detail, scene.id);
+    for (const origin of message ? origins : []) {
+      try {
+        window.parent.postMessage(message, origin);
+      } catch {
+        // not framed by that origin: the message is dropped
+      }
+    }
+  });
   window.__qp = { scene: scene.id, host, messages: [...messages, ...shown], notice };
   // Ready once the formulas (KaTeX, loaded after the first frame) are typeset too.
   await formulasTypeset();

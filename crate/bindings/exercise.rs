@@ -3,11 +3,34 @@
 //!
 //! Problems are regenerated from `(type, seed)` on every call, so a page keeps no answer key.
 
+//!
+//! With the feature `scene-exercise` alone (the scene's own module) only the scene class
+//! `ExerciseScene` is here: the scene's readouts carry the problem, the preview and the verdict.
+#![cfg_attr(not(feature = "exercise"), allow(dead_code, unused_imports))]
+
 use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
 use super::array;
+use super::scene_class::scene_class;
 use crate::exercise::{self, prng, Exercise, Given, ProblemType};
+
+#[cfg(feature = "scene-exercise")]
+scene_class! {
+    /// The exercise scene: one problem of the set (`set`, `type`, `seed`, `student`), the
+    /// answer as typed with its preview (`readouts().read`, or `invalid` with the range), the
+    /// verdict once `checked`, the hints shown (`hints`) and the worked solution (`solution`).
+    /// The canvas shows the given data, and the rotation once the answer is right.
+    ExerciseScene(crate::scenes::exercise::ExerciseScene) {
+        state: ExerciseStateJs = "ExerciseState",
+        patch: ExercisePatchJs = "Partial<ExerciseState>",
+        readouts: ExerciseReadoutsJs = "ExerciseReadouts",
+        records: [
+            crate::scenes::exercise::ExerciseState,
+            crate::scenes::exercise::ExerciseReadouts,
+        ],
+    }
+}
 
 /// The largest seed: JavaScript's `Number.MAX_SAFE_INTEGER`.
 const MAX_SEED: f64 = 9_007_199_254_740_991.0;
@@ -59,6 +82,7 @@ fn given_object(ex: &Exercise) -> Result<Object, JsValue> {
 }
 
 /// The problem types as `[{ type, title }]`, in the lecture's order.
+#[cfg(feature = "exercise")]
 #[wasm_bindgen(js_name = exerciseTypes)]
 pub fn exercise_types() -> Result<Array, JsValue> {
     let list = Array::new();
@@ -82,6 +106,7 @@ pub fn exercise_types() -> Result<Array, JsValue> {
 ///
 /// Throws an `Error` for an unknown type or a seed that is not a non-negative whole number.
 /// Example: `createExercise("slerp", 7).given.t` is one of 1/4, 1/3, 2/3, 3/4.
+#[cfg(feature = "exercise")]
 #[wasm_bindgen(js_name = createExercise)]
 pub fn create_exercise(kind: &JsValue, seed_value: &JsValue) -> Result<JsValue, JsValue> {
     let ex = exercise::exercise(problem_type(kind)?, seed(seed_value)?);
@@ -120,6 +145,7 @@ pub fn create_exercise(kind: &JsValue, seed_value: &JsValue) -> Result<JsValue, 
 ///
 /// Throws an `Error` for an unknown type, a bad seed, an answer that is not a string, or a
 /// `hintsUsed` that is not a whole number from 0 to 3.
+#[cfg(feature = "exercise")]
 #[wasm_bindgen(js_name = checkAnswer)]
 pub fn check_answer(
     kind: &JsValue,
@@ -162,6 +188,7 @@ pub fn check_answer(
 
 /// The seed of one student's problems: `student` (any text) hashed with the course's `seed`
 /// (FNV-1a), a whole number below 2^53, the same on every machine.
+#[cfg(feature = "exercise")]
 #[wasm_bindgen(js_name = studentSeed)]
 pub fn student_seed(student: &str, seed_value: &JsValue) -> Result<f64, JsValue> {
     Ok(prng::student_seed(student, seed(seed_value)?) as f64)

@@ -34,7 +34,7 @@ mod calculator;
 pub mod complex;
 #[cfg(feature = "scene-conventions")]
 pub mod conventions;
-#[cfg(feature = "exercise")]
+#[cfg(any(feature = "exercise", feature = "scene-exercise"))]
 pub mod exercise;
 // A module of one scene uses only some of these.
 #[allow(dead_code)]
@@ -72,6 +72,8 @@ pub use complex::ComplexScene;
 pub use conventions::ConventionsScene;
 #[allow(unused_imports)]
 pub(crate) use convert::{array, finite_all, js, vector};
+#[cfg(feature = "scene-exercise")]
+pub use exercise::ExerciseScene;
 #[cfg(feature = "exercise")]
 pub use exercise::{check_answer, create_exercise, exercise_types, student_seed};
 #[cfg(feature = "scene-gimbal")]

@@ -222,7 +222,7 @@ pub fn read(kind: AnswerKind, input: &str) -> Result<Reading, Invalid> {
             };
             Ok(plain(
                 Answer::Quaternion(q),
-                format!("{how}{} = {}{note}", r.value.text(), quaternion_text(q)),
+                format!("{how}{}{note}", quaternion_text(q)),
             ))
         }
         AnswerKind::Vector => {

@@ -12,6 +12,7 @@ pub mod benchmark;
 pub mod calculator;
 pub mod complex;
 pub mod conventions;
+pub mod exercise;
 pub mod gimbal;
 pub mod pros_cons;
 pub mod slerp;

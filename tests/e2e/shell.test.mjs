@@ -53,7 +53,7 @@ const percentile = (values, p) => {
 
 describe('every scene', () => {
   test('the scene list is in the lecture order and has its own address per scene', () => {
-    assert.deepEqual(scenes, ['complex', 'algebra', 'axis-angle', 'conventions', 'slerp', 'gimbal', 'pros-cons', 'calculator', 'benchmark'], 'the seven scenes of the lecture, in its order, then the calculator and the benchmark');
+    assert.deepEqual(scenes, ['complex', 'algebra', 'axis-angle', 'conventions', 'slerp', 'gimbal', 'pros-cons', 'calculator', 'exercise', 'benchmark'], 'the seven scenes of the lecture, in its order, then the calculator, the exercises and the benchmark');
     assert.equal(new Set(scenes).size, scenes.length, `scene ids must be unique: ${scenes}`);
   });
 

@@ -56,3 +56,16 @@ export function controlMessage(event, { origins, scene, host }) {
   }
   return null;
 }
+
+/**
+ * The message of a graded exercise attempt (the `quat-playground:attempt` event of
+ * scenes/exercise.js) for the host: `{ type: 'quat-playground:attempt', scene, attempt: { type,
+ * seed, verdict, score, misconception, answer } }`, only these fields, or null if `detail` is not
+ * one. embed.js posts it to the allow-listed origins only, as every other message.
+ */
+export function attemptMessage(detail, scene) {
+  if (!detail || typeof detail !== 'object') return null;
+  const { type, seed, verdict, score, misconception, answer } = detail;
+  if (typeof type !== 'string' || typeof seed !== 'number' || typeof verdict !== 'string' || typeof score !== 'number') return null;
+  return { type: 'quat-playground:attempt', scene, attempt: { type, seed, verdict, score, misconception: typeof misconception === 'string' ? misconception : null, answer: String(answer ?? '').slice(0, 2000) } };
+}

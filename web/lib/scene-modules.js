@@ -22,6 +22,7 @@ const MODULES = {
   gimbal: [() => import('../pkg-scenes/gimbal/gimbal.js'), new URL('../pkg-scenes/gimbal/gimbal_bg.wasm', import.meta.url).href],
   'pros-cons': [() => import('../pkg-scenes/pros-cons/pros-cons.js'), new URL('../pkg-scenes/pros-cons/pros-cons_bg.wasm', import.meta.url).href],
   calculator: [() => import('../pkg-scenes/calculator/calculator.js'), new URL('../pkg-scenes/calculator/calculator_bg.wasm', import.meta.url).href],
+  exercise: [() => import('../pkg-scenes/exercise/exercise.js'), new URL('../pkg-scenes/exercise/exercise_bg.wasm', import.meta.url).href],
   benchmark: [() => import('../pkg-scenes/benchmark/benchmark.js'), new URL('../pkg-scenes/benchmark/benchmark_bg.wasm', import.meta.url).href],
 };
 

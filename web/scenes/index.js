@@ -9,7 +9,9 @@ import slerp from './slerp.js';
 import gimbal from './gimbal.js';
 import prosCons from './pros-cons.js';
 import calculator from './calculator.js';
+import exercise from './exercise.js';
 import benchmark from './benchmark.js';
 
-// After the lecture's seven: the calculator, a tool for every part of it, then the benchmark.
-export const SCENES = [complex, algebra, axisAngle, conventions, slerp, gimbal, prosCons, calculator, benchmark];
+// After the lecture's seven: the calculator, a tool for every part of it, the exercises, then the
+// benchmark.
+export const SCENES = [complex, algebra, axisAngle, conventions, slerp, gimbal, prosCons, calculator, exercise, benchmark];
