@@ -12,7 +12,7 @@ export PATH := $(CURDIR)/web/node_modules/.bin:$(CARGO_BIN):$(PATH)
 HOST ?= 127.0.0.1
 PORT ?= 5173
 
-.PHONY: setup pkg build serve test lint test-native test-wasm test-js test-e2e bench clean
+.PHONY: setup pkg build serve test lint test-native test-wasm test-js test-e2e bench clean scorm
 
 setup:
 	@bash scripts/setup.sh
@@ -33,6 +33,13 @@ build: pkg
 	@printf 'build: dist/ is %s bytes in %s files, %s bytes gzipped (gzip -9, file by file)\n' \
 		"$$(find dist -type f -exec cat {} + | wc -c)" "$$(find dist -type f | wc -l)" \
 		"$$(find dist -type f -exec sh -c 'gzip -9c "$$1" | wc -c' _ {} \; | awk '{s += $$1} END {print s}')"
+
+# A SCORM 2004 package of an exercise set: dist-scorm/quaternion-exercises.zip (scripts/scorm.sh).
+#   make scorm SET=product,axis-angle,slerp SEED=42
+SET ?= product,axis-angle,rotate,between-vectors,matrix,slerp,euler,gimbal
+SEED ?= 1
+scorm: build
+	@bash scripts/scorm.sh "$(SET)" "$(SEED)"
 
 serve: pkg
 	@echo "serve: the page is at http://$(HOST):$(PORT)/ (Ctrl-C stops the server)"

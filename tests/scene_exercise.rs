@@ -63,11 +63,19 @@ fn a_link_names_the_problem_and_a_set_starts_at_its_first_type() {
     }));
     assert_eq!(
         (
-            s.state().kind.as_str(),
+            s.readouts().kind.as_str(),
             s.readouts().count,
             s.readouts().position
         ),
         ("euler", 2.0, 0.0)
+    );
+    // A type outside the set shows the set's first.
+    s.set_state(patch(|p| p.kind = Some("gimbal".into())));
+    assert_eq!(s.readouts().kind, "gimbal");
+    s.set_state(patch(|p| p.kind = Some("slerp".into())));
+    assert_eq!(
+        (s.state().kind.as_str(), s.readouts().kind.as_str()),
+        ("slerp", "euler")
     );
     // A student's problems: the seed hashed with the name.
     s.set_state(patch(|p| p.student = Some("ada".into())));
@@ -154,7 +162,6 @@ fn hints_cost_their_penalty_and_a_new_seed_starts_the_problem_again() {
         "{}",
         r.solution_text
     );
-    assert!(r.chart, "a product is drawn as the bar chart");
     s.set_state(patch(|p| p.seed = Some(2.0)));
     let st = s.state();
     assert_eq!(

@@ -2,9 +2,9 @@
 //! the seed and the student), the answer as typed, how many hints are shown, whether the
 //! worked solution is shown and whether the answer has been checked. The problem, the preview,
 //! the verdict and the hints come from [`crate::exercise`]; the picture is the axis-angle
-//! scene's cube for the rotation problems (the given data: the vector to turn, the start of
-//! the arc; the rotation drawn once the answer is right) and the algebra scene's bar chart of
-//! p and q for products.
+//! scene's cube with the given data (the vector to turn, the start of the arc), turned by the
+//! answer's rotation once the answer is right (for a product: the product, normalized). Nothing
+//! drawn before then gives the answer away.
 //!
 //! Conventions: as [`crate::exercise`]: quaternions `(w, x, y, z)`, radians.
 
@@ -17,7 +17,6 @@ use crate::quaternion::{normalize, quaternion};
 use crate::record::Refusal;
 use crate::rotation::to_axis_angle;
 use crate::scene::Camera;
-use crate::scenes::algebra::{AlgebraScene, ComponentOrder};
 use crate::scenes::axis_angle::{AxisAnglePatch, AxisAngleScene};
 use crate::scenes::{Refusals, Scene};
 
@@ -32,7 +31,8 @@ crate::record! {
     pub struct ExerciseState, patch ExercisePatch {
         /// The problem types of the set, comma-separated, e.g. `"product,axis-angle,slerp"`.
         set: String => "set",
-        /// The type shown (one of the set; another is replaced by the set's first).
+        /// The type shown, as given: empty (the set's first), or one of the set (another type
+        /// shows the set's first).
         kind: String => "type",
         /// The course's seed, a whole number from 0 to 2^53 - 1.
         seed: f64 => "seed",
@@ -52,6 +52,8 @@ crate::record! {
 crate::record! {
     /// What the exercise scene shows.
     pub struct ExerciseReadouts {
+        /// The type shown.
+        kind: String => "type",
         /// The type's title.
         title: String => "title",
         /// The problem's seed: `seed`, or `student` hashed with it.
@@ -87,8 +89,6 @@ crate::record! {
         penalties: Vec<f64> => "penalties",
         /// The worked solution, one line per line, when shown; empty otherwise.
         solution_text: String => "solutionText",
-        /// Whether the picture is the bar chart (products) rather than the cube.
-        chart: bool => "chart",
     }
 }
 
@@ -97,6 +97,7 @@ crate::record! {
 pub struct ExerciseScene {
     set: Vec<ProblemType>,
     set_text: String,
+    kind_text: String,
     kind: ProblemType,
     seed: u64,
     student: String,
@@ -106,7 +107,6 @@ pub struct ExerciseScene {
     checked: bool,
     problem: Exercise,
     cube: AxisAngleScene,
-    chart: AlgebraScene,
 }
 
 impl Default for ExerciseScene {
@@ -120,6 +120,7 @@ impl Default for ExerciseScene {
                 .map(|t| t.id())
                 .collect::<Vec<_>>()
                 .join(","),
+            kind_text: String::new(),
             kind: ProblemType::Product,
             seed: 1,
             student: String::new(),
@@ -129,7 +130,6 @@ impl Default for ExerciseScene {
             checked: false,
             problem: exercise::exercise(ProblemType::Product, 1),
             cube: AxisAngleScene::default(),
-            chart: AlgebraScene::default(),
         };
         let _ = scene.cube.set_state(AxisAnglePatch {
             play: Some(false),
@@ -231,11 +231,6 @@ impl ExerciseScene {
             point: Some(point.to_array()),
             ..Default::default()
         });
-        if let (Some(p), Some(q)) = (quaternion_given(ex, "p"), quaternion_given(ex, "q")) {
-            if ex.problem == ProblemType::Product {
-                let _ = self.chart.set_both(p, q);
-            }
-        }
     }
 
     /// Applies `patch`; the fields it does not name but that belong to the problem (the answer,
@@ -254,13 +249,15 @@ impl ExerciseScene {
         }
         if let Some(id) = &p.kind {
             match ProblemType::parse(id) {
-                Ok(t) => self.kind = t,
+                _ if id.is_empty() => self.kind_text.clear(),
+                Ok(_) => self.kind_text = id.clone(),
                 Err(e) => r.say("type", e),
             }
         }
-        if !self.set.contains(&self.kind) {
-            self.kind = self.set[0];
-        }
+        self.kind = ProblemType::parse(&self.kind_text)
+            .ok()
+            .filter(|t| self.set.contains(t))
+            .unwrap_or(self.set[0]);
         if let Some(seed) = p.seed {
             if seed.fract() == 0.0 && (0.0..=MAX_SEED).contains(&seed) {
                 self.seed = seed as u64;
@@ -349,7 +346,7 @@ impl Scene for ExerciseScene {
     fn state(&self) -> ExerciseState {
         ExerciseState {
             set: self.set_text.clone(),
-            kind: self.kind.id().to_string(),
+            kind: self.kind_text.clone(),
             seed: self.seed as f64,
             student: self.student.clone(),
             answer: self.answer.clone(),
@@ -380,6 +377,7 @@ impl Scene for ExerciseScene {
         };
         let c = self.checked.then(|| check(ex, &self.answer, self.hints));
         ExerciseReadouts {
+            kind: ex.problem.id().to_string(),
             title: ex.problem.title().to_string(),
             problem_seed: self.problem_seed() as f64,
             position: self.set.iter().position(|t| *t == self.kind).unwrap_or(0) as f64,
@@ -415,16 +413,11 @@ impl Scene for ExerciseScene {
             } else {
                 String::new()
             },
-            chart: ex.problem == ProblemType::Product,
         }
     }
 
     fn frame(&self, view: &Viewport) -> MathResult<Vec<Drawn>> {
-        if self.problem.problem == ProblemType::Product {
-            Ok(self.chart.frame(view.width, view.height, view.emphasis))
-        } else {
-            self.cube.frame(view.width, view.height, view.emphasis)
-        }
+        self.cube.frame(view.width, view.height, view.emphasis)
     }
 
     fn camera_mut(&mut self) -> Option<&mut Camera> {
@@ -436,11 +429,6 @@ impl Scene for ExerciseScene {
     }
 
     fn set_xyzw(&mut self, xyzw: bool) {
-        self.chart.set_order(if xyzw {
-            ComponentOrder::Xyzw
-        } else {
-            ComponentOrder::Wxyz
-        });
         self.cube.set_xyzw(xyzw);
     }
 }

@@ -125,3 +125,14 @@ test('studentSeed is the same for a name and differs between names', () => {
   assert.notEqual(studentSeed('ada', 42), studentSeed('bob', 42));
   assert.ok(Number.isSafeInteger(studentSeed('ada', 42)));
 });
+
+test('attemptMessage passes only the attempt fields on, and refuses what is not an attempt', async () => {
+  const { attemptMessage } = await import('../../web/lib/messages.js');
+  const detail = { type: 'slerp', seed: 7, verdict: 'wrong', score: 0.5, misconception: 'nlerp', answer: '(1, 0, 0, 0)', extra: 'dropped' };
+  assert.deepEqual(attemptMessage(detail, 'exercise'), {
+    type: 'quat-playground:attempt', scene: 'exercise',
+    attempt: { type: 'slerp', seed: 7, verdict: 'wrong', score: 0.5, misconception: 'nlerp', answer: '(1, 0, 0, 0)' },
+  });
+  assert.equal(attemptMessage({ ...detail, misconception: 3 }, 'exercise').attempt.misconception, null);
+  for (const bad of [null, 'x', {}, { ...detail, seed: '7' }, { ...detail, score: undefined }]) assert.equal(attemptMessage(bad, 'exercise'), null);
+});

@@ -54,13 +54,13 @@ function setup(kit) {
     change({ checked: true });
     const r = scene.readouts();
     if (r.verdict !== 'correct' && r.verdict !== 'wrong') return; // invalid: not an attempt
-    const attempt = { type: scene.state().type, seed: r.problemSeed, verdict: r.verdict, score: r.score, misconception: r.misconception || null, answer: scene.state().answer };
+    const attempt = { type: r.type, seed: r.problemSeed, verdict: r.verdict, score: r.score, misconception: r.misconception || null, answer: scene.state().answer };
     keep(attempt);
     ui.canvas.dispatchEvent(new CustomEvent('quat-playground:attempt', { detail: attempt, bubbles: true, composed: true }));
   }
   function nextType() {
     const set = scene.state().set.split(',').map((/** @type {string} */ s) => s.trim()).filter(Boolean);
-    const at = set.indexOf(scene.state().type);
+    const at = set.indexOf(scene.readouts().type);
     // Past the last type of the set: the first type again, with the next seed.
     if (at + 1 < set.length) change({ type: set[at + 1] });
     else change({ type: set[0], seed: scene.state().seed + 1 });
@@ -88,7 +88,7 @@ function setup(kit) {
         const set = state.set.split(',').map((s) => s.trim()).filter((s) => TYPES.includes(s));
         typeSelect.replaceChildren(...set.map((t) => el('option', { value: t }, t)));
       }
-      typeSelect.value = state.type;
+      typeSelect.value = r.type;
       setText(statement, r.statement);
       if (!isFocused(answer) && answer.value !== state.answer) answer.value = state.answer;
       const hint = r.answerKind === 'yes-no' ? 'yes or no' : r.answerKind === 'vector' ? '(x, y, z)' : r.answerKind === 'matrix' ? 'a, b, c; d, e, f; g, h, i' : '(w, x, y, z) or an expression such as cos(pi/8) + sin(pi/8)k';
@@ -124,12 +124,12 @@ export default defineScene({
   summary: 'seeded problems, graded with the mistake named',
   intro:
     'A problem for each part of the lecture. Type the answer in the calculator’s language or as a tuple; the line under the box says how it was read. A wrong answer that matches a known mistake (qp for pq, θ for θ/2, the transposed matrix, …) says which. Hints cost part of the score.',
-  canvasLabel: 'The given data: the cube and the vector of a rotation problem, turned by the answer once it is right; for a product, the bar chart of p and q.',
+  canvasLabel: 'The given data: a cube with its body axes and the vector of the problem, turned by the rotation of the answer once the answer is right.',
   coreClass: 'ExerciseScene',
   /** The set and the problem (type, seed, student), the answer, the hints and solution shown. */
   params: {
     set: param.text({ maxLength: 200 }),
-    type: param.choice(TYPES),
+    type: param.text({ maxLength: 40 }),
     seed: param.number({ min: 0, max: Number.MAX_SAFE_INTEGER, integer: true }),
     student: param.text({ maxLength: 100 }),
     answer: param.text({ maxLength: 2000 }),
