@@ -313,7 +313,7 @@ pub struct Exercise {
     pub seed: u64,
     /// Plain text, numbers in exact form.
     pub statement: String,
-    /// The same as TeX (for the scene's formula).
+    /// The same as TeX (for the scene's formula), one line per `\n`.
     pub formula: String,
     /// The problem's numbers by name; quaternions `[w, x, y, z]`, angles in radians.
     pub given: Vec<(&'static str, Given)>,

@@ -568,7 +568,7 @@ fn slerp_problem(rng: &mut Rng) -> (Exercise, &'static [&'static str]) {
         nice::tuple(&components(q1))
     );
     ex.formula = format!(
-        "q_0 = {},\\quad q_1 = {},\\quad t = \\tfrac{{{tn}}}{{{td}}},\\quad \\operatorname{{slerp}}(q_0, q_1, t) = \\frac{{\\sin((1-t)\\Omega)}}{{\\sin\\Omega}}\\,q_0 + \\frac{{\\sin(t\\Omega)}}{{\\sin\\Omega}}\\,q_1 = \\;?",
+        "q_0 = {},\\quad q_1 = {},\\quad t = \\tfrac{{{tn}}}{{{td}}}\n\\operatorname{{slerp}}(q_0, q_1, t) = \\frac{{\\sin((1-t)\\Omega)}}{{\\sin\\Omega}}\\,q_0 + \\frac{{\\sin(t\\Omega)}}{{\\sin\\Omega}}\\,q_1 = \\;?",
         nice::tuple_tex(&components(q0)),
         nice::tuple_tex(&components(q1))
     );

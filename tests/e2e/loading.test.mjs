@@ -141,8 +141,8 @@ const SCENE_IDS = ['complex', 'algebra', 'axis-angle', 'conventions', 'slerp', '
 const OVER_BUDGET = {
   calculator: 'the calculator module is still over the 64 kB budget (about 76.5 kB gzipped)',
   benchmark: 'the benchmark module is still over the 64 kB budget (about 66.2 kB gzipped)',
-  // The exercises: the calculator's reader, the eight generators' texts, the axis-angle cube and
-  // the algebra chart (opt-level z).
+  // The exercises (opt-level z): the calculator's reader and working, the eight generators and
+  // their texts, Rust's float formatting and parsing, and the axis-angle cube.
   exercise: 'the exercise module is over the 64 kB budget (about 126 kB gzipped)',
 };
 

@@ -141,6 +141,6 @@ export default defineScene({
     ['problem', (r) => `${r.title} (${r.position + 1} of ${r.count})`],
     ['seed', (r, f, state) => (state.student ? `${r.problemSeed} (for ${state.student})` : String(r.problemSeed))],
   ],
-  formula: (r) => [r.formula],
+  formula: (r) => r.formula.split('\n'),
   setup,
 });
