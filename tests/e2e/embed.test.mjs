@@ -141,6 +141,8 @@ function perturbed(params) {
       if (p.integer) state[p.name] = p.fallback + 1 <= p.max ? p.fallback + 1 : p.fallback - 1;
       else if (p.max - p.min <= 1e6) state[p.name] = p.min + (p.max - p.min) * 0.3712345678901234;
       else state[p.name] = p.fallback + 0.3712345678901234;
+    } else if (p.example !== undefined) {
+      state[p.name] = p.example;
     } else if (p.kind === 'text') {
       state[p.name] = p.multiline ? `${p.fallback}\n(1 + 2i) * 3` : `(${p.fallback}) * 2`;
     } else if (p.kind === 'numbers') {

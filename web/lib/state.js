@@ -134,13 +134,15 @@ export function choice(values, fallback, { label } = {}) {
  * control characters other than line breaks and tabs are refused. Shown only as text, never as
  * HTML. Example: `text('p * q\\n2i', { maxLength: 2000, multiline: true })`.
  * @param {any} fallback
- * @param {{ maxLength?: number, multiline?: boolean, label?: string }} [options]
+ * @param {{ maxLength?: number, multiline?: boolean, label?: string, example?: string }} [options]
  */
-export function text(fallback, { maxLength = MAX_VALUE_LENGTH, multiline = false, label } = {}) {
+export function text(fallback, { maxLength = MAX_VALUE_LENGTH, multiline = false, label, example } = {}) {
   return {
     kind: 'text',
     fallback,
     label,
+    // A valid value other than the default, for the link tests (a text the core checks).
+    example,
     maxLength,
     multiline,
     read(value, name) {
@@ -317,5 +319,6 @@ export function describeParams(scene) {
     ...(spec.integer ? { integer: true } : {}),
     ...(spec.nonzero ? { nonzero: true } : {}),
     ...(spec.kind === 'text' ? { maxLength: spec.maxLength, multiline: spec.multiline } : {}),
+    ...(spec.example !== undefined ? { example: spec.example } : {}),
   }));
 }

@@ -128,8 +128,8 @@ export default defineScene({
   coreClass: 'ExerciseScene',
   /** The set and the problem (type, seed, student), the answer, the hints and solution shown. */
   params: {
-    set: param.text({ maxLength: 200 }),
-    type: param.text({ maxLength: 40 }),
+    set: param.text({ maxLength: 200, example: 'slerp,euler' }),
+    type: param.text({ maxLength: 40, example: 'euler' }),
     seed: param.number({ min: 0, max: Number.MAX_SAFE_INTEGER, integer: true }),
     student: param.text({ maxLength: 100 }),
     answer: param.text({ maxLength: 2000 }),
