@@ -12,7 +12,8 @@
 // and posts { type: 'quat-playground:ready', scene } to them when it has started, and
 // { type: 'quat-playground:resize', height } (CSS pixels) whenever the height of its content
 // changes, so that the host can size the frame, and { type: 'quat-playground:attempt', scene,
-// attempt } for each graded exercise answer (scenes/exercise.js). Every other message is ignored.
+// attempt } for each graded exercise answer (scenes/exercise.js). Every other message is ignored,
+// except reveal.js's 'slide:start' and 'slide:stop' from the parent window (lib/deck.js).
 //
 // `compact=1` shows the picture, the formula and the controls only (no intro, share buttons,
 // presets or readout list). If the core cannot load, the frame says why and how to fix it
@@ -27,6 +28,12 @@ import { parseOrigins, controlMessage, statePairs, attemptMessage } from './lib/
 import { SCENES } from './scenes/index.js';
 import { formulasTypeset } from './lib/formula.js';
 import { startOffline } from './lib/offline.js';
+import { embedTourStep, tourFailure } from './lib/tour-player.js';
+import { followDeck } from './lib/deck.js';
+
+// On a reveal.js slide: pause while the slide is away, PageUp/PageDown page the deck
+// (lib/deck.js; README, "In a reveal.js deck"). Before anything awaits, so no message is missed.
+followDeck(parseOrigins(new URLSearchParams(location.search).get('origins')).origins);
 
 const root = document.getElementById('scene-root');
 const status = document.getElementById('app-status');
@@ -57,7 +64,18 @@ function postHeight(origins) {
 
 async function main() {
   const { pairs, compact, messages } = takeCompact(new URLSearchParams(location.search));
-  const params = new URLSearchParams(pairs);
+  let params = new URLSearchParams(pairs);
+  // A tour's step (embed.html?tour=NAME&step=STEP): its scene and state, with its caption.
+  const tour = params.has('tour') ? await embedTourStep(params, SCENES) : null;
+  if (tour?.errors) {
+    root.replaceChildren(tourFailure(tour.name, tour.errors));
+    document.documentElement.dataset.ready = 'true';
+    return;
+  }
+  if (tour) {
+    params = tour.params;
+    messages.push(...tour.messages);
+  }
   document.documentElement.classList.toggle('compact', compact === true);
   const id = params.get('scene');
   let scene = SCENES.find((s) => s.id === id);
@@ -88,7 +106,7 @@ async function main() {
     share: { base },
     onChange: (link) => {
       try {
-        const keep = `${compact === null ? '' : `&compact=${compact ? 1 : 0}`}${params.has('origins') ? `&origins=${encodeURIComponent(params.get('origins'))}` : ''}`;
+        const keep = `${compact === null ? '' : `&compact=${compact ? 1 : 0}`}${params.has('origins') ? `&origins=${encodeURIComponent(params.get('origins'))}` : ''}${tour ? `&tour=${tour.name}&step=${tour.number}` : ''}`;
         history.replaceState(null, '', `?scene=${encodeURIComponent(scene.id)}&${link}${keep}`);
       } catch {
         // a sandboxed frame (origin "null") may not change its address; the link still copies
@@ -96,6 +114,7 @@ async function main() {
     },
   });
   const shown = host.load(params);
+  tour?.show(Object.assign(host, { root }));
   status.textContent = [messages.length ? `${messages.join('; ')}.` : '', notice].filter(Boolean).join(' ');
 
   window.addEventListener('message', (event) => {

@@ -37,9 +37,9 @@ pub(crate) fn path(shortest: Option<bool>) -> Path {
 /// `" + 2i"` or `" - 2i"`; a negative zero prints as `+ 0`.
 fn signed(value: f64, unit: &str) -> String {
     if value < 0.0 {
-        format!(" - {}{unit}", -value)
+        format!(" - {}{unit}", crate::decimal::display(-value))
     } else {
-        format!(" + {}{unit}", value + 0.0)
+        format!(" + {}{unit}", crate::decimal::display(value + 0.0))
     }
 }
 
@@ -150,7 +150,11 @@ impl Complex {
     /// `"a + bi"`, e.g. `"-5 + 10i"`.
     #[wasm_bindgen(js_name = toString)]
     pub fn to_string_js(&self) -> String {
-        format!("{}{}", self.0.re + 0.0, signed(self.0.im, "i"))
+        format!(
+            "{}{}",
+            crate::decimal::display(self.0.re + 0.0),
+            signed(self.0.im, "i")
+        )
     }
 }
 
@@ -331,6 +335,25 @@ impl Quaternion {
         Ok(array(&[v.x, v.y, v.z]))
     }
 
+    /// The stereographic projection from −1 of `q / |q|`: `[x, y, z] / (1 + w)` (the
+    /// hypersphere scene's view). 1 goes to `[0, 0, 0]`, i to `[1, 0, 0]`, the rotation by theta
+    /// about the unit axis a to `tan(theta/4) a`. Throws for the zero quaternion and for
+    /// `q / |q| = -1`, the projection point (its image is at infinity).
+    pub fn stereographic(&self) -> Result<Array, JsError> {
+        let p = crate::stereographic::stereographic(self.0).map_err(js)?;
+        Ok(array(&[p.x, p.y, p.z]))
+    }
+
+    /// The unit quaternion whose stereographic projection is `(x, y, z)`:
+    /// `((1 - |p|^2), 2p) / (1 + |p|^2)`; every finite point has one (far points come back near
+    /// −1). Throws for NaN or Infinity.
+    #[wasm_bindgen(js_name = fromStereographic)]
+    pub fn from_stereographic(x: f64, y: f64, z: f64) -> Result<Quaternion, JsError> {
+        crate::stereographic::from_stereographic(vector("the point", x, y, z)?)
+            .map(Quaternion)
+            .map_err(js)
+    }
+
     /// The lecture's 4x4 matrix `P` of this quaternion `p`, with `pq = P q`: 16 numbers row by row.
     #[wasm_bindgen(js_name = leftMatrix)]
     pub fn left_matrix(&self) -> Array {
@@ -395,7 +418,7 @@ impl Quaternion {
         let q = self.0;
         format!(
             "{}{}{}{}",
-            q.w,
+            crate::decimal::display(q.w),
             signed(q.x, "i"),
             signed(q.y, "j"),
             signed(q.z, "k")

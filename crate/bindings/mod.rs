@@ -41,6 +41,8 @@ pub mod exercise;
 mod convert;
 #[cfg(feature = "scene-gimbal")]
 pub mod gimbal;
+#[cfg(feature = "scene-hypersphere")]
+pub mod hypersphere;
 pub mod js;
 #[cfg(feature = "scene-pros-cons")]
 pub mod pros_cons;
@@ -78,6 +80,8 @@ pub use exercise::ExerciseScene;
 pub use exercise::{check_answer, create_exercise, exercise_types, student_seed};
 #[cfg(feature = "scene-gimbal")]
 pub use gimbal::GimbalScene;
+#[cfg(feature = "scene-hypersphere")]
+pub use hypersphere::HypersphereScene;
 #[cfg(feature = "scene-pros-cons")]
 pub use pros_cons::ProsConsScene;
 #[cfg(feature = "scene-slerp")]

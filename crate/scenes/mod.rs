@@ -14,6 +14,7 @@ pub mod complex;
 pub mod conventions;
 pub mod exercise;
 pub mod gimbal;
+pub mod hypersphere;
 pub mod pros_cons;
 pub mod slerp;
 

@@ -131,16 +131,20 @@ describe('loading order of the built pages', () => {
 });
 
 /** The built file of each request (its name under assets/) gzipped by gzip -9, in bytes. */
+// Vite names a built file name-HASH.ext with an 8-character hash that may itself hold a '-'
+// (hypersphere_bg-CL-EdtMQ.wasm), so the hash is taken off by its length.
 const gzipBytes = (file) => zlib.gzipSync(fs.readFileSync(path.join(DIST, 'assets', file)), { level: 9 }).length;
 const BUDGET = 65_536;
-const SCENE_IDS = ['complex', 'algebra', 'axis-angle', 'conventions', 'slerp', 'gimbal', 'pros-cons', 'calculator', 'exercise', 'benchmark'];
+const SCENE_IDS = ['complex', 'algebra', 'axis-angle', 'hypersphere', 'conventions', 'slerp', 'gimbal', 'pros-cons', 'calculator', 'exercise', 'benchmark'];
 // Measured (make pkg): the calculator's module is about 76.5 kB gzipped (opt-level z, float
 // parsing through JS); what is left is mostly its parser, evaluator and working, and Rust's float
 // printing. The benchmark's is about 66.2 kB (the batch kernels, the f64 API it checks them
 // against, and the renderer's kept layers and colour cache).
 const OVER_BUDGET = {
-  calculator: 'the calculator module is still over the 64 kB budget (about 76.5 kB gzipped)',
-  benchmark: 'the benchmark module is still over the 64 kB budget (about 66.2 kB gzipped)',
+  calculator: 'the calculator module is still over the 64 kB budget (about 68.9 kB gzipped)',
+  // Within it by about 70 bytes (65,465 B gzipped): it carries the whole `api`, which grows with
+  // every method added to the JS API, so it is kept here until it has room to spare.
+  benchmark: 'the benchmark module is at the edge of the 64 kB budget (about 65.5 kB gzipped)',
   // The exercises (opt-level z): the calculator's reader and working, the eight generators and
   // their texts, Rust's float formatting and parsing, and the axis-angle cube.
   exercise: 'the exercise module is over the 64 kB budget (about 126 kB gzipped)',
@@ -154,7 +158,7 @@ describe('a light first module: each scene loads only its own WebAssembly', () =
         await page.waitForFunction(() => window.__firstFrame > 0);
         const { firstFrame, entries } = await resources(page);
         const before = entries.filter((e) => e.file.endsWith('.wasm') && e.start <= firstFrame);
-        assert.deepEqual(before.map((e) => e.file.replace(/-[^-]+\.wasm$/, '')), [`${id}_bg`], `${id}: the .wasm requests before the first frame (${firstFrame.toFixed(0)} ms): ${JSON.stringify(before)}`);
+        assert.deepEqual(before.map((e) => e.file.replace(/-[\w-]{8}\.wasm$/, '')), [`${id}_bg`], `${id}: the .wasm requests before the first frame (${firstFrame.toFixed(0)} ms): ${JSON.stringify(before)}`);
         assert.ok(before[0].end <= firstFrame, `${id}: the module arrived before the first frame`);
         const gz = gzipBytes(before[0].file);
         assert.ok(gz <= BUDGET, `${id}: ${before[0].file} is ${gz} bytes gzipped, over the budget of ${BUDGET} by ${gz - BUDGET}`);
@@ -169,7 +173,7 @@ describe('a light first module: each scene loads only its own WebAssembly', () =
     const { context, page, problems } = await open(`${site.url}index.html#slerp?play=0`);
     try {
       await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
-      const wasmFiles = async () => (await resources(page)).entries.filter((e) => e.file.endsWith('.wasm')).map((e) => e.file.replace(/-[^-]+\.wasm$/, ''));
+      const wasmFiles = async () => (await resources(page)).entries.filter((e) => e.file.endsWith('.wasm')).map((e) => e.file.replace(/-[\w-]{8}\.wasm$/, ''));
       assert.deepEqual(await wasmFiles(), ['slerp_bg'], 'index.html#slerp fetches slerp\'s module only');
       // The sidebar lists every scene before any module is loaded beyond the first.
       assert.equal(await page.locator('#scene-nav a').count(), SCENE_IDS.length, 'the sidebar lists all the scenes');

@@ -52,6 +52,26 @@ export function fitCanvas(box, canvas, onResize) {
 /** Whether the user asked the system for reduced motion (then nothing plays by itself). */
 export const prefersReducedMotion = () => window.matchMedia('(prefers-reduced-motion: reduce)').matches;
 
+/** Every animation loop of the page, each as its `resume` (for `holdFrames`). */
+const loops = new Set();
+let held = false;
+
+/**
+ * Suspends (`true`) or resumes (`false`) every animation loop of the page without pausing it:
+ * a playing loop stays playing (its Play button, the scene's `play` and its link do not change)
+ * but draws no frame while held, and goes on from where it was when released (its first frame
+ * after has dt = 0). For a frame whose slide a deck has left (lib/deck.js).
+ * @param {boolean} on
+ */
+export function holdFrames(on) {
+  if (held === on) return;
+  held = on;
+  if (!held) for (const resume of loops) resume();
+}
+
+/** Whether `holdFrames(true)` holds the page's animation loops. */
+export const framesHeld = () => held;
+
 /**
  * An animation loop: `step(dt)` once per frame while playing (dt in seconds, at most 0.1).
  * Starts paused when the user prefers reduced motion. `onError(message)` stops the loop.
@@ -63,9 +83,12 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
   let playing = false;
   let rafId = 0;
   let last = null;
+  // This loop's own hold (`loop.hold`), besides the page's (`holdFrames`).
+  let holding = false;
+  const stopped = () => held || holding;
   function tick(time) {
     rafId = 0;
-    if (!playing) return;
+    if (!playing || stopped()) return;
     const dt = last === null ? 0 : Math.min(Math.max((time - last) / 1000, 0), 0.1);
     last = time;
     try {
@@ -77,6 +100,12 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
     }
     rafId = requestAnimationFrame(tick);
   }
+  const resume = () => {
+    if (!playing || rafId || stopped()) return;
+    last = null;
+    rafId = requestAnimationFrame(tick);
+  };
+  loops.add(resume);
   const onMotion = (e) => e.matches && loop.pause();
   reducedMotion.addEventListener('change', onMotion);
   const loop = {
@@ -87,7 +116,7 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
       if (playing) return;
       playing = true;
       last = null;
-      rafId = requestAnimationFrame(tick);
+      if (!stopped()) rafId = requestAnimationFrame(tick);
       onChange(true);
     },
     pause() {
@@ -101,8 +130,18 @@ export function animationLoop(step, { onError = () => {}, autoplay = true, onCha
       if (playing) loop.pause();
       else loop.play();
     },
+    /**
+     * Holds (`true`) or releases (`false`) this loop only, as `holdFrames` does the page's: it
+     * stays playing, draws no frame while held, and goes on from where it was.
+     * @param {boolean} on
+     */
+    hold(on) {
+      holding = on;
+      resume();
+    },
     destroy() {
       loop.pause();
+      loops.delete(resume);
       reducedMotion.removeEventListener('change', onMotion);
     },
   };

@@ -24,6 +24,7 @@ const MODULES = {
   calculator: [() => import('../pkg-scenes/calculator/calculator.js'), new URL('../pkg-scenes/calculator/calculator_bg.wasm', import.meta.url).href],
   exercise: [() => import('../pkg-scenes/exercise/exercise.js'), new URL('../pkg-scenes/exercise/exercise_bg.wasm', import.meta.url).href],
   benchmark: [() => import('../pkg-scenes/benchmark/benchmark.js'), new URL('../pkg-scenes/benchmark/benchmark_bg.wasm', import.meta.url).href],
+  hypersphere: [() => import('../pkg-scenes/hypersphere/hypersphere.js'), new URL('../pkg-scenes/hypersphere/hypersphere_bg.wasm', import.meta.url).href],
 };
 
 /** @type {Map<string, Promise<any>>} */
