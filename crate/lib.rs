@@ -15,6 +15,7 @@ pub mod complex;
 pub mod decimal;
 pub mod error;
 pub mod euler;
+pub mod exercise;
 pub mod interpolation;
 pub mod matrix;
 pub mod picture;

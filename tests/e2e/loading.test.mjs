@@ -135,7 +135,7 @@ describe('loading order of the built pages', () => {
 // (hypersphere_bg-CL-EdtMQ.wasm), so the hash is taken off by its length.
 const gzipBytes = (file) => zlib.gzipSync(fs.readFileSync(path.join(DIST, 'assets', file)), { level: 9 }).length;
 const BUDGET = 65_536;
-const SCENE_IDS = ['complex', 'algebra', 'axis-angle', 'hypersphere', 'conventions', 'slerp', 'gimbal', 'pros-cons', 'calculator', 'benchmark'];
+const SCENE_IDS = ['complex', 'algebra', 'axis-angle', 'hypersphere', 'conventions', 'slerp', 'gimbal', 'pros-cons', 'calculator', 'exercise', 'benchmark'];
 // Measured (make pkg): the calculator's module is about 76.5 kB gzipped (opt-level z, float
 // parsing through JS); what is left is mostly its parser, evaluator and working, and Rust's float
 // printing. The benchmark's is about 66.2 kB (the batch kernels, the f64 API it checks them
@@ -145,6 +145,9 @@ const OVER_BUDGET = {
   // Within it by about 70 bytes (65,465 B gzipped): it carries the whole `api`, which grows with
   // every method added to the JS API, so it is kept here until it has room to spare.
   benchmark: 'the benchmark module is at the edge of the 64 kB budget (about 65.5 kB gzipped)',
+  // The exercises (opt-level z): the calculator's reader and working, the eight generators and
+  // their texts, Rust's float formatting and parsing, and the axis-angle cube.
+  exercise: 'the exercise module is over the 64 kB budget (about 126 kB gzipped)',
 };
 
 describe('a light first module: each scene loads only its own WebAssembly', () => {
