@@ -14,6 +14,7 @@ pub mod calculator;
 pub mod complex;
 pub mod error;
 pub mod euler;
+pub mod export;
 pub mod interpolation;
 pub mod matrix;
 pub mod picture;

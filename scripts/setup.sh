@@ -63,6 +63,18 @@ else
   $SUDO apt-get install -y -qq firefox-esr
 fi
 
+# g++ and the header-only test frameworks and GLM that tests/cpp/run.sh compiles the exported
+# C++ test files with: Debian's g++, doctest-dev, catch2, libgtest-dev and libglm-dev.
+if command -v g++ >/dev/null && [ -f /usr/include/doctest/doctest.h ] && [ -f /usr/include/catch2/catch.hpp ] \
+   && [ -f /usr/include/gtest/gtest.h ] && [ -f /usr/include/glm/glm.hpp ]; then
+  say "g++, doctest, catch2, googletest and glm: present ($(g++ --version | head -n1))"
+else
+  say "installing Debian's g++, doctest-dev, catch2, libgtest-dev and libglm-dev"
+  if [ "$(id -u)" = 0 ]; then SUDO=""; else SUDO="sudo"; fi
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq g++ doctest-dev catch2 libgtest-dev libglm-dev
+fi
+
 if [ -d web/node_modules ] && [ web/node_modules/.package-lock.json -nt web/package-lock.json ] \
    && [ -x web/node_modules/.bin/wasm-opt ]; then
   say "web/ npm packages: present"

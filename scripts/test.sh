@@ -44,6 +44,9 @@ run types bash -c 'cd web && tsc -p jsconfig.json'
 run build make --no-print-directory build
 run js node --test tests/js/
 count_node js
+# The exported C++ test files compiled with g++ and run: correct and five broken implementations.
+run cpp bash tests/cpp/run.sh
+count_cargo cpp
 run page node --test tests/e2e/
 count_node page
 
@@ -52,9 +55,10 @@ printf '%-10s %8s %8s  %s\n' target passed failed "what"
 printf '%-10s %8s %8s  %s\n' native "${passed[native]}" "${failed[native]}" "cargo test: the algebra suite (tests/*.rs), natively"
 printf '%-10s %8s %8s  %s\n' chromium "${passed[chromium]}" "${failed[chromium]}" "wasm-pack test --headless --chrome: the same suite in Chromium, plus canvas pixel tests"
 printf '%-10s %8s %8s  %s\n' js "${passed[js]}" "${failed[js]}" "node --test tests/js: the JS API and the shared worked examples"
+printf '%-10s %8s %8s  %s\n' cpp "${passed[cpp]}" "${failed[cpp]}" "tests/cpp/run.sh: exported C++ tests (g++) vs a correct and five broken implementations, GLM"
 printf '%-10s %8s %8s  %s\n' page "${passed[page]}" "${failed[page]}" "node --test tests/e2e: every scene, links, embedding (dist/ from a sub-folder), bad input, axe-core"
-total_passed=$(( passed[native] + passed[chromium] + passed[js] + passed[page] ))
-total_failed=$(( failed[native] + failed[chromium] + failed[js] + failed[page] ))
+total_passed=$(( passed[native] + passed[chromium] + passed[js] + passed[cpp] + passed[page] ))
+total_failed=$(( failed[native] + failed[chromium] + failed[js] + failed[cpp] + failed[page] ))
 if [ ${#failed_stages[@]} -gt 0 ]; then
   echo "failed stages: ${failed_stages[*]}"
   [ "$total_failed" -gt 0 ] || total_failed=${#failed_stages[@]}

@@ -37,6 +37,8 @@ pub mod conventions;
 // A module of one scene uses only some of these.
 #[allow(dead_code)]
 mod convert;
+#[cfg(feature = "api")]
+mod export;
 #[cfg(feature = "scene-gimbal")]
 pub mod gimbal;
 pub mod js;
@@ -70,6 +72,8 @@ pub use complex::ComplexScene;
 pub use conventions::ConventionsScene;
 #[allow(unused_imports)]
 pub(crate) use convert::{array, finite_all, js, vector};
+#[cfg(feature = "api")]
+pub use export::{export_targets, export_tests};
 #[cfg(feature = "scene-gimbal")]
 pub use gimbal::GimbalScene;
 #[cfg(feature = "scene-pros-cons")]

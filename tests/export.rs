@@ -1,0 +1,278 @@
+//! The test-file export (crate/export): every listed target gives a file; bad choices are refused
+//! by name; and every expected value in the cases agrees with an independent oracle (glam's own
+//! operators, or values worked out by hand from the lecture), within 1e-12.
+//! tests/cpp/run.sh compiles the C++ files with g++ and runs them.
+
+mod common;
+
+use std::f64::consts::PI;
+
+use common::{assert_all_close, max_diff};
+use glam::{DMat4, DQuat, DVec3, EulerRot};
+use quaternion_playground::export::cases::{cases, Expected, Operation};
+use quaternion_playground::export::{convention, export_tests, seed, ExportError, TARGETS};
+use quaternion_playground::matrix::to_rows;
+
+fn glam_quat(c: &[f64; 4]) -> DQuat {
+    DQuat::from_xyzw(c[1], c[2], c[3], c[0])
+}
+
+fn lecture_order(q: DQuat) -> [f64; 4] {
+    [q.w, q.x, q.y, q.z]
+}
+
+fn every_choice() -> Vec<(&'static str, &'static str, &'static str)> {
+    TARGETS
+        .iter()
+        .flat_map(|t| {
+            t.frameworks
+                .iter()
+                .flat_map(move |f| t.conventions.iter().map(move |c| (t.language, *f, *c)))
+        })
+        .collect()
+}
+
+#[test]
+fn every_listed_choice_gives_a_file_naming_every_case_and_its_formula() {
+    for (language, framework, convention_id) in every_choice() {
+        let file = export_tests(language, framework, convention_id, 1)
+            .unwrap_or_else(|e| panic!("{language}/{framework}/{convention_id}: {e}"));
+        let conv = convention(convention_id).expect("a listed convention exists");
+        let list = cases(&conv, 1).expect("the cases compute");
+        assert!(list.len() >= 35, "{} cases only", list.len());
+        for case in &list {
+            assert!(
+                file.text.contains(&case.id),
+                "{}: case {} is not in the file",
+                file.filename,
+                case.id
+            );
+            assert!(
+                file.text.contains(case.formula),
+                "{}: the formula of {} is not in the file",
+                file.filename,
+                case.id
+            );
+            assert!(
+                case.tolerance > 0.0 && case.tolerance <= 1e-4,
+                "{}: tolerance {}",
+                case.id,
+                case.tolerance
+            );
+        }
+        assert!(
+            file.text.contains("ADAPTER"),
+            "{}: no adapter section",
+            file.filename
+        );
+        assert!(
+            file.filename
+                .contains(convention_id.split('-').next().unwrap_or(""))
+                || language == "csharp",
+            "{}",
+            file.filename
+        );
+    }
+}
+
+#[test]
+fn the_same_seed_gives_the_same_text_and_another_seed_other_seeded_cases() {
+    let a = export_tests("cpp", "doctest", "vgp334", 1).unwrap();
+    let b = export_tests("cpp", "doctest", "vgp334", 1).unwrap();
+    let c = export_tests("cpp", "doctest", "vgp334", 2).unwrap();
+    assert_eq!(a, b);
+    assert_ne!(a.text, c.text);
+    assert_eq!(a.filename, "test_quaternion_vgp334_doctest_seed1.cpp");
+    // The fixed cases are the same in both.
+    assert!(c.text.contains("-60.0, 12.0, 30.0, 24.0"));
+}
+
+#[test]
+fn a_bad_choice_is_refused_by_name_with_the_valid_choices() {
+    let message = |r: Result<_, ExportError>| r.err().map(|e| e.to_string()).unwrap_or_default();
+    let m = message(export_tests("rust", "doctest", "vgp334", 1));
+    assert!(
+        m.contains("unknown language \"rust\"") && m.contains("\"cpp\""),
+        "{m}"
+    );
+    let m = message(export_tests("cpp", "boost", "vgp334", 1));
+    assert!(
+        m.contains("unknown framework \"boost\"") && m.contains("\"doctest\""),
+        "{m}"
+    );
+    let m = message(export_tests("cpp", "doctest", "unreal", 1));
+    assert!(
+        m.contains("unknown convention \"unreal\"") && m.contains("\"glm\""),
+        "{m}"
+    );
+    for bad in [-1.0, 0.5, f64::NAN, f64::INFINITY, 4294967296.0] {
+        let m = seed(bad).err().map(|e| e.to_string()).unwrap_or_default();
+        assert!(
+            m.contains("must be an integer from 0 to 4294967295"),
+            "{bad}: {m}"
+        );
+    }
+    assert_eq!(seed(4294967295.0).ok(), Some(u32::MAX));
+}
+
+#[test]
+fn the_lecture_examples_are_in_the_cases_as_worked_by_hand() {
+    let list = cases(&convention("vgp334").unwrap(), 1).unwrap();
+    let expected = |id: &str| {
+        list.iter()
+            .find(|c| c.id == id)
+            .map(|c| c.expected.clone())
+            .unwrap()
+    };
+    let quat = |value: [f64; 4]| Expected::Quaternion {
+        value,
+        either_sign: false,
+    };
+    // (5.10) by hand: (1,2,3,4)(5,6,7,8) = (5-12-21-32, 6+10+24-28, 7-16+15+24, 8+14-18+20).
+    assert_eq!(expected("product_pq"), quat([-60.0, 12.0, 30.0, 24.0]));
+    assert_eq!(expected("product_qp"), quat([-60.0, 20.0, 14.0, 32.0]));
+    assert_eq!(expected("product_ij_is_k"), quat([0.0, 0.0, 0.0, 1.0]));
+    assert_eq!(
+        expected("product_ji_is_minus_k"),
+        quat([0.0, 0.0, 0.0, -1.0])
+    );
+    assert_eq!(
+        expected("product_ii_is_minus_1"),
+        quat([-1.0, 0.0, 0.0, 0.0])
+    );
+    let Expected::Quaternion { value, .. } = expected("inverse_non_unit") else {
+        panic!()
+    };
+    assert_all_close(
+        "(1,2,3,4)^-1 = (1,-2,-3,-4)/30",
+        &value,
+        &[1.0 / 30.0, -2.0 / 30.0, -3.0 / 30.0, -4.0 / 30.0],
+        1e-16,
+    );
+    let Expected::Quaternion { value, .. } = expected("rotation_axis_two_pi") else {
+        panic!()
+    };
+    assert_all_close(
+        "RotationAxis(z, 2 pi) = -1",
+        &value,
+        &[-1.0, 0.0, 0.0, 0.0],
+        1e-15,
+    );
+    let Expected::Quaternion { value, .. } = expected("rotation_axis_diagonal") else {
+        panic!()
+    };
+    assert_all_close("RotationAxis((1,1,1), 2pi/3)", &value, &[0.5; 4], 1e-15);
+    // R_q of 90 degrees about z is [0 -1 0; 1 0 0; 0 0 1]; the course library holds its transpose.
+    let Expected::Matrix(m) = expected("rotation_quaternion_quarter_turn_z") else {
+        panic!()
+    };
+    assert_all_close("row 0 of R_q^T", &m[0], &[0.0, 1.0, 0.0, 0.0], 1e-15);
+    assert_all_close("row 1 of R_q^T", &m[1], &[-1.0, 0.0, 0.0, 0.0], 1e-15);
+    let glm = cases(&convention("glm").unwrap(), 1).unwrap();
+    let Some(Expected::Matrix(m)) = glm
+        .iter()
+        .find(|c| c.id == "rotation_quaternion_quarter_turn_z")
+        .map(|c| c.expected.clone())
+    else {
+        panic!()
+    };
+    assert_all_close(
+        "row 0 of R_q (GLM, column vectors)",
+        &m[0],
+        &[0.0, -1.0, 0.0, 0.0],
+        1e-15,
+    );
+    // Slerp of 30 and -(150) degrees about x, halfway the short way: 90 degrees about x.
+    let Expected::Quaternion { value, either_sign } = expected("slerp_opposite_sign_t05") else {
+        panic!()
+    };
+    assert!(either_sign);
+    let h = (PI / 4.0).cos();
+    let d = max_diff(&value, &[h, h, 0.0, 0.0]).min(max_diff(&value, &[-h, -h, 0.0, 0.0]));
+    assert!(d <= 1e-15, "slerp halfway: {value:?}, difference {d:e}");
+}
+
+/// Every case of every convention and a few seeds against glam's operators, which the core does
+/// not use for these formulas.
+#[test]
+fn every_expected_value_agrees_with_glam_for_every_convention_and_seed() {
+    for id in ["vgp334", "glm", "system-numerics", "unity"] {
+        let conv = convention(id).unwrap();
+        for s in [0, 1, 2, 99, u32::MAX] {
+            for case in cases(&conv, s).unwrap() {
+                let what = format!("{id} seed {s} {}", case.id);
+                let oracle: Vec<f64> = match &case.operation {
+                    Operation::Product { p, q } => {
+                        lecture_order(glam_quat(p) * glam_quat(q)).to_vec()
+                    }
+                    Operation::Conjugate { q } => lecture_order(glam_quat(q).conjugate()).to_vec(),
+                    Operation::Inverse { q } => {
+                        let g = glam_quat(q);
+                        lecture_order(g.conjugate() / g.length_squared()).to_vec()
+                    }
+                    Operation::Norm { q } => vec![glam_quat(q).length()],
+                    Operation::RotationAxis { axis, angle } => {
+                        lecture_order(DQuat::from_axis_angle(DVec3::from_array(*axis), *angle))
+                            .to_vec()
+                    }
+                    Operation::RotationQuaternion { q } => {
+                        let m = DMat4::from_quat(glam_quat(q));
+                        let m = if conv.row_vectors { m.transpose() } else { m };
+                        to_rows(m).concat()
+                    }
+                    Operation::Rotate { q, v } => {
+                        (glam_quat(q) * DVec3::from_array(*v)).to_array().to_vec()
+                    }
+                    Operation::Slerp { q0, q1, t } => {
+                        lecture_order(glam_quat(q0).slerp(glam_quat(q1), *t)).to_vec()
+                    }
+                    Operation::FromEuler { args } => {
+                        let e = conv.euler.as_ref().unwrap();
+                        let scale = if e.degrees { PI / 180.0 } else { 1.0 };
+                        let r = args.map(|a| a * scale);
+                        let [a, b, c] = e.slots.map(|i| r[i]);
+                        let order = match e.order {
+                            "XYZEx" => EulerRot::XYZEx,
+                            "YXZ" => EulerRot::YXZ,
+                            other => panic!("no oracle for {other}"),
+                        };
+                        lecture_order(DQuat::from_euler(order, a, b, c)).to_vec()
+                    }
+                };
+                let (got, either) = match &case.expected {
+                    Expected::Quaternion { value, either_sign } => (value.to_vec(), *either_sign),
+                    Expected::Vector(v) => (v.to_vec(), false),
+                    Expected::Scalar(s) => (vec![*s], false),
+                    Expected::Matrix(m) => (m.concat(), false),
+                };
+                let mut d = max_diff(&got, &oracle);
+                if either {
+                    let minus: Vec<f64> = oracle.iter().map(|v| -v).collect();
+                    d = d.min(max_diff(&got, &minus));
+                }
+                assert!(
+                    d <= 1e-12,
+                    "{what}: core {got:?}, glam {oracle:?}, difference {d:e}"
+                );
+            }
+        }
+    }
+}
+
+/// The Euler cases check the order each convention documents; the ordering is what they catch.
+#[test]
+fn the_euler_cases_tell_the_orders_apart() {
+    let conv = convention("vgp334").unwrap();
+    let list = cases(&conv, 1).unwrap();
+    let case = list.iter().find(|c| c.id == "euler_fixed").unwrap();
+    let Expected::Quaternion { value, .. } = &case.expected else {
+        panic!()
+    };
+    let other = lecture_order(DQuat::from_euler(EulerRot::XYZ, 0.3, -0.5, 1.1));
+    let minus: Vec<f64> = other.iter().map(|v| -v).collect();
+    let d = max_diff(value, &other).min(max_diff(value, &minus));
+    assert!(
+        d > 0.1,
+        "XYZEx and XYZ of (0.3, -0.5, 1.1) differ by {d}, so a wrong order fails"
+    );
+}
