@@ -12,6 +12,9 @@ use glam::{DMat4, DQuat, DVec3, EulerRot};
 use quaternion_playground::export::cases::{cases, Expected, Operation};
 use quaternion_playground::export::{convention, export_tests, seed, ExportError, TARGETS};
 use quaternion_playground::matrix::to_rows;
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
 
 fn glam_quat(c: &[f64; 4]) -> DQuat {
     DQuat::from_xyzw(c[1], c[2], c[3], c[0])
@@ -32,7 +35,7 @@ fn every_choice() -> Vec<(&'static str, &'static str, &'static str)> {
         .collect()
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn every_listed_choice_gives_a_file_naming_every_case_and_its_formula() {
     for (language, framework, convention_id) in every_choice() {
         let file = export_tests(language, framework, convention_id, 1)
@@ -40,7 +43,16 @@ fn every_listed_choice_gives_a_file_naming_every_case_and_its_formula() {
         let conv = convention(convention_id).expect("a listed convention exists");
         let list = cases(&conv, 1).expect("the cases compute");
         assert!(list.len() >= 35, "{} cases only", list.len());
+        let shader = matches!(language, "hlsl" | "glsl");
         for case in &list {
+            if shader && matches!(case.operation, Operation::FromEuler { .. }) {
+                assert!(
+                    !file.text.contains(&case.id),
+                    "{}: shaders leave Euler out",
+                    file.filename
+                );
+                continue;
+            }
             assert!(
                 file.text.contains(&case.id),
                 "{}: case {} is not in the file",
@@ -75,7 +87,7 @@ fn every_listed_choice_gives_a_file_naming_every_case_and_its_formula() {
     }
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn the_same_seed_gives_the_same_text_and_another_seed_other_seeded_cases() {
     let a = export_tests("cpp", "doctest", "vgp334", 1).unwrap();
     let b = export_tests("cpp", "doctest", "vgp334", 1).unwrap();
@@ -87,7 +99,7 @@ fn the_same_seed_gives_the_same_text_and_another_seed_other_seeded_cases() {
     assert!(c.text.contains("-60.0, 12.0, 30.0, 24.0"));
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn a_bad_choice_is_refused_by_name_with_the_valid_choices() {
     let message = |r: Result<_, ExportError>| r.err().map(|e| e.to_string()).unwrap_or_default();
     let m = message(export_tests("rust", "doctest", "vgp334", 1));
@@ -115,7 +127,7 @@ fn a_bad_choice_is_refused_by_name_with_the_valid_choices() {
     assert_eq!(seed(4294967295.0).ok(), Some(u32::MAX));
 }
 
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn the_lecture_examples_are_in_the_cases_as_worked_by_hand() {
     let list = cases(&convention("vgp334").unwrap(), 1).unwrap();
     let expected = |id: &str| {
@@ -194,7 +206,7 @@ fn the_lecture_examples_are_in_the_cases_as_worked_by_hand() {
 
 /// Every case of every convention and a few seeds against glam's operators, which the core does
 /// not use for these formulas.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn every_expected_value_agrees_with_glam_for_every_convention_and_seed() {
     for id in ["vgp334", "glm", "system-numerics", "unity"] {
         let conv = convention(id).unwrap();
@@ -260,7 +272,7 @@ fn every_expected_value_agrees_with_glam_for_every_convention_and_seed() {
 }
 
 /// The Euler cases check the order each convention documents; the ordering is what they catch.
-#[test]
+#[wasm_bindgen_test(unsupported = test)]
 fn the_euler_cases_tell_the_orders_apart() {
     let conv = convention("vgp334").unwrap();
     let list = cases(&conv, 1).unwrap();
@@ -275,4 +287,166 @@ fn the_euler_cases_tell_the_orders_apart() {
         d > 0.1,
         "XYZEx and XYZ of (0.3, -0.5, 1.1) differ by {d}, so a wrong order fails"
     );
+}
+
+/// Strips C#/C-family string and character literals and comments, leaving the code.
+fn code_only(text: &str) -> String {
+    let mut out = String::new();
+    let mut chars = text.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' | '\'' => {
+                while let Some(d) = chars.next() {
+                    if d == '\\' {
+                        chars.next();
+                    } else if d == c {
+                        break;
+                    }
+                }
+                out.push_str("\"\"");
+            }
+            '/' if chars.peek() == Some(&'/') => {
+                for d in chars.by_ref() {
+                    if d == '\n' {
+                        out.push('\n');
+                        break;
+                    }
+                }
+            }
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// Brackets balance and nest: (), [], {}.
+fn assert_balanced(name: &str, code: &str) {
+    let mut stack = Vec::new();
+    for (line, text) in code.lines().enumerate() {
+        for c in text.chars() {
+            match c {
+                '(' | '[' | '{' => stack.push((c, line + 1)),
+                ')' | ']' | '}' => {
+                    let open = match c {
+                        ')' => '(',
+                        ']' => '[',
+                        _ => '{',
+                    };
+                    match stack.pop() {
+                        Some((o, _)) if o == open => {}
+                        other => panic!("{name}: line {}: '{c}' closes {other:?}", line + 1),
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    assert!(stack.is_empty(), "{name}: unclosed {stack:?}");
+}
+
+/// The .NET SDK cannot be installed here, so the C# files are checked as text: every case is a
+/// [Test] method named after it, the brackets balance outside strings and comments, every
+/// statement inside a test ends with a semicolon, and the adapter's usings come first.
+#[wasm_bindgen_test(unsupported = test)]
+fn the_csharp_files_name_every_case_as_a_test_and_parse_as_balanced_csharp() {
+    for (framework, convention_id) in [
+        ("nunit", "system-numerics"),
+        ("unity", "unity"),
+        ("nunit", "unity"),
+        ("unity", "system-numerics"),
+    ] {
+        let file = export_tests("csharp", framework, convention_id, 5).unwrap();
+        assert!(file.filename.ends_with(".cs"), "{}", file.filename);
+        let list = cases(&convention(convention_id).unwrap(), 5).unwrap();
+        for (n, case) in list.iter().enumerate() {
+            let method = format!("public void Case{:02}_{}()", n + 1, case.id);
+            assert!(
+                file.text.contains(&method),
+                "{}: no method {method}",
+                file.filename
+            );
+        }
+        assert_eq!(
+            file.text.matches("[Test]").count(),
+            list.len(),
+            "{}",
+            file.filename
+        );
+        let code = code_only(&file.text);
+        assert_balanced(&file.filename, &code);
+        // Directives: using NUnit.Framework and the three aliases, before any type.
+        let first_type = code.find("public static class").unwrap();
+        for using in [
+            "using NUnit.Framework;",
+            "using Quat = ",
+            "using Vec3 = ",
+            "using Mat4 = ",
+        ] {
+            let at = code
+                .find(using)
+                .unwrap_or_else(|| panic!("{}: no {using}", file.filename));
+            assert!(at < first_type, "{}: {using} after a type", file.filename);
+        }
+        // Each QpCheck call is one statement ending in ';'.
+        assert_eq!(
+            code.matches("QpCheck.").count(),
+            list.len(),
+            "{}",
+            file.filename
+        );
+        for call in code.split("QpCheck.").skip(1) {
+            // The call's parentheses close, then a semicolon follows.
+            let mut depth = 0;
+            let mut closed_at = None;
+            for (i, c) in call.char_indices() {
+                match c {
+                    '(' => depth += 1,
+                    ')' => {
+                        depth -= 1;
+                        if depth == 0 {
+                            closed_at = Some(i);
+                            break;
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            let rest = closed_at.map(|i| call[i + 1..].trim_start()).unwrap_or("");
+            assert!(
+                rest.starts_with(';'),
+                "{}: a check without its semicolon: {}",
+                file.filename,
+                &call[..80.min(call.len())]
+            );
+        }
+    }
+}
+
+#[wasm_bindgen_test(unsupported = test)]
+fn the_shader_files_return_the_number_of_the_first_failing_case() {
+    for (language, convention_id) in [("hlsl", "vgp334"), ("glsl", "glm")] {
+        let file = export_tests(language, "function", convention_id, 1).unwrap();
+        let list: Vec<_> = cases(&convention(convention_id).unwrap(), 1)
+            .unwrap()
+            .into_iter()
+            .filter(|c| !matches!(c.operation, Operation::FromEuler { .. }))
+            .collect();
+        assert_balanced(&file.filename, &code_only(&file.text));
+        for (n, case) in list.iter().enumerate() {
+            assert!(
+                file.text
+                    .contains(&format!("return {};  // {}", n + 1, case.id)),
+                "{}: {}",
+                file.filename,
+                case.id
+            );
+        }
+        assert!(file.text.contains("int qp_failed_cases()"));
+        let matrix = if language == "hlsl" {
+            "float4x4"
+        } else {
+            "mat4"
+        };
+        assert!(file.text.contains(matrix), "{}", file.filename);
+    }
 }

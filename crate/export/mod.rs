@@ -15,6 +15,8 @@
 
 pub mod cases;
 mod cpp;
+mod csharp;
+mod shader;
 
 use std::fmt;
 
@@ -58,11 +60,28 @@ pub struct Target {
 }
 
 /// Every choice `exportTests` accepts.
-pub const TARGETS: [Target; 1] = [Target {
-    language: "cpp",
-    frameworks: &["doctest", "catch2", "gtest"],
-    conventions: &["vgp334", "glm"],
-}];
+pub const TARGETS: [Target; 4] = [
+    Target {
+        language: "cpp",
+        frameworks: &["doctest", "catch2", "gtest"],
+        conventions: &["vgp334", "glm"],
+    },
+    Target {
+        language: "csharp",
+        frameworks: &["nunit", "unity"],
+        conventions: &["system-numerics", "unity"],
+    },
+    Target {
+        language: "hlsl",
+        frameworks: &["function"],
+        conventions: &["vgp334"],
+    },
+    Target {
+        language: "glsl",
+        frameworks: &["function"],
+        conventions: &["glm"],
+    },
+];
 
 const XYZ_EX: &str = "Euler (x, y, z) in radians, applied x first, then y, then z about the fixed axes: q = q_z(z) q_y(y) q_x(x)";
 
@@ -232,7 +251,18 @@ pub fn export_tests(
         convention: &convention,
         seed,
     };
-    let (extension, text) = ("cpp", cpp::write(&header, &cases));
+    let (extension, text) = match language {
+        "cpp" => ("cpp", cpp::write(&header, &cases)),
+        "csharp" => ("cs", csharp::write(&header, &cases)),
+        "hlsl" => (
+            "hlsl",
+            shader::write(&header, &cases, shader::Dialect::Hlsl),
+        ),
+        _ => (
+            "glsl",
+            shader::write(&header, &cases, shader::Dialect::Glsl),
+        ),
+    };
     let stem = match language {
         "csharp" => format!(
             "QuaternionTests_{}_{}_Seed{seed}",
