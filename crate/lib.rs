@@ -12,6 +12,7 @@ pub mod batch;
 pub mod bindings;
 pub mod calculator;
 pub mod complex;
+pub mod conventions_lab;
 pub mod error;
 pub mod euler;
 pub mod export;
