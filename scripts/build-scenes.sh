@@ -6,14 +6,15 @@
 # module's size, raw and gzip -9.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SCENES=(complex algebra axis-angle conventions slerp gimbal pros-cons calculator benchmark)
+# conventions-lab is not a scene: the Conventions page's lab and test-file export, on demand.
+SCENES=(complex algebra axis-angle conventions slerp gimbal pros-cons calculator benchmark conventions-lab)
 for id in "${SCENES[@]}"; do
 	wasm="web/pkg-scenes/$id/${id}_bg.wasm"
 	if [[ ! -f "$wasm" || -n "$(find crate kernels Cargo.toml Cargo.lock "$0" -newer "$wasm" -print -quit)" ]]; then
 		# The calculator is built at opt-level "z" (4 kB gzipped smaller than "s"; it has no
 		# hot loop, and the kernels' crate stays at opt-level 3). The other scenes stay at "s".
 		level=s
-		[[ $id == calculator ]] && level=z
+		[[ $id == calculator || $id == conventions-lab ]] && level=z
 		CARGO_PROFILE_RELEASE_OPT_LEVEL=$level wasm-pack --quiet build --target web --release --no-pack \
 			--out-dir "web/pkg-scenes/$id" --out-name "$id" -- --no-default-features --features "scene-$id"
 		rm -f "web/pkg-scenes/$id/.gitignore"

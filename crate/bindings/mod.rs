@@ -35,15 +35,22 @@ pub mod complex;
 #[cfg(feature = "scene-conventions")]
 pub mod conventions;
 // A module of one scene uses only some of these.
+#[cfg(any(feature = "api", feature = "scene-conventions-lab"))]
+mod conventions_lab;
 #[allow(dead_code)]
 mod convert;
-#[cfg(feature = "api")]
+#[cfg(any(feature = "api", feature = "scene-conventions-lab"))]
 mod export;
 #[cfg(feature = "scene-gimbal")]
 pub mod gimbal;
 pub mod js;
 #[cfg(feature = "scene-pros-cons")]
 pub mod pros_cons;
+// The conventions-lab module (not a scene) has no scene class.
+#[cfg_attr(
+    feature = "scene-conventions-lab",
+    allow(unused_macros, unused_imports)
+)]
 mod scene_class;
 #[cfg(feature = "scene-slerp")]
 pub mod slerp;
@@ -70,9 +77,11 @@ pub use calculator::{calculator_functions, evaluate};
 pub use complex::ComplexScene;
 #[cfg(feature = "scene-conventions")]
 pub use conventions::ConventionsScene;
+#[cfg(any(feature = "api", feature = "scene-conventions-lab"))]
+pub use conventions_lab::{basis_change_names, change_basis_js, conventions_lab};
 #[allow(unused_imports)]
 pub(crate) use convert::{array, finite_all, js, vector};
-#[cfg(feature = "api")]
+#[cfg(any(feature = "api", feature = "scene-conventions-lab"))]
 pub use export::{export_targets, export_tests};
 #[cfg(feature = "scene-gimbal")]
 pub use gimbal::GimbalScene;

@@ -23,6 +23,8 @@ const MODULES = {
   'pros-cons': [() => import('../pkg-scenes/pros-cons/pros-cons.js'), new URL('../pkg-scenes/pros-cons/pros-cons_bg.wasm', import.meta.url).href],
   calculator: [() => import('../pkg-scenes/calculator/calculator.js'), new URL('../pkg-scenes/calculator/calculator_bg.wasm', import.meta.url).href],
   benchmark: [() => import('../pkg-scenes/benchmark/benchmark.js'), new URL('../pkg-scenes/benchmark/benchmark_bg.wasm', import.meta.url).href],
+  // Not a scene: the Conventions page's lab and test-file export, loaded when a panel opens.
+  'conventions-lab': [() => import('../pkg-scenes/conventions-lab/conventions-lab.js'), new URL('../pkg-scenes/conventions-lab/conventions-lab_bg.wasm', import.meta.url).href],
 };
 
 /** @type {Map<string, Promise<any>>} */

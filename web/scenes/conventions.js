@@ -7,6 +7,7 @@ import { defineScene, param, control } from '../lib/scene-kit.js';
 import { el } from '../lib/dom.js';
 import { renderFormula } from '../lib/formula.js';
 import { settingsControl } from './conventions.parts.js';
+import { conventionsPanels } from './conventions.lab.js';
 
 /** The upper-left 3x3 block of 16 numbers given row by row. */
 const block3 = (m) => [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[4 * r + c]));
@@ -32,6 +33,8 @@ function setup({ ui, settings, f }) {
     'A positive angle turns counter-clockwise seen from the tip of the axis: point your right thumb along the axis a, and your fingers curl the positive way (the curled arrow +θ). At the starting camera x points right, y up and z towards you.',
   );
   ui.stage.append(handedness, ui.formula);
+  // The conventions lab and the test-file export (conventions.lab.js).
+  const panels = conventionsPanels(ui.stage);
   return {
     show(state, r) {
       const d = Math.min(3, settings.get().digits);
@@ -42,6 +45,7 @@ function setup({ ui, settings, f }) {
         formulas.row,
         `\\begin{gathered} v\\,R_q^{\\mathsf T} = ${f.tex.matrix([r.vector], d)}\\, ${f.tex.matrix(block3(r.rowMatrix), d)} \\\\ = ${f.tex.matrix([r.rowImage], d)} \\end{gathered}`,
       );
+      panels.show(Array.from(r.q), Math.min(4, settings.get().digits));
     },
   };
 }

@@ -1,0 +1,201 @@
+// The Conventions scene's two panels below the picture (web/scenes/conventions.js):
+//  - the conventions lab: the scene's rotation as each library holds it (core.conventionsLab),
+//    each card citing its documentation, and a basis change to any of the 48 signed axis
+//    permutations (core.changeBasis);
+//  - test files for a student's own library: language, framework, convention and seed, and a
+//    download of core.exportTests' text (README, "Test files for your own library").
+// Every number and every text comes from the core; this file only lays them out. Both panels
+// start closed: opening one loads their WebAssembly module, 'conventions-lab' (Cargo feature
+// scene-conventions-lab), so the Conventions scene's own module stays light.
+import { el, setText } from '../lib/dom.js';
+import { coreOf, loadSceneCore } from '../lib/scene-modules.js';
+
+const core = coreOf('conventions-lab');
+let nextId = 0;
+
+const LANGUAGE_NAMES = { cpp: 'C++', csharp: 'C#', hlsl: 'HLSL', glsl: 'GLSL' };
+const FRAMEWORK_NAMES = { doctest: 'doctest', catch2: 'Catch2', gtest: 'GoogleTest', nunit: 'NUnit', unity: 'Unity Test Framework', function: 'a function (no framework)' };
+const CONVENTION_NAMES = { vgp334: 'VGP334 course library (row vectors)', glm: 'GLM', 'system-numerics': 'System.Numerics', unity: 'UnityEngine' };
+
+/** A labelled <select> whose options are `[value, text]`. */
+function select(label, field, onchange) {
+  const id = `lab-${field}-${++nextId}`;
+  const element = el('select', { id, dataset: { field }, onchange });
+  return { element, wrap: el('label', { for: id, class: 'export-field' }, el('span', {}, label), element) };
+}
+
+function fillOptions(selectElement, values, names) {
+  const keep = selectElement.value;
+  selectElement.replaceChildren(...values.map((v) => el('option', { value: v }, names[v] ?? v)));
+  if (values.includes(keep)) selectElement.value = keep;
+}
+
+/** The export panel: choices from exportTargets(), a preview and a download. */
+function exportPanel() {
+  const targets = core.exportTargets();
+  const status = el('p', { class: 'export-status', role: 'status' });
+  const preview = el('pre', { class: 'export-preview', tabindex: '0', 'aria-label': 'Preview of the test file' });
+  const language = select('Language', 'export-language', () => { syncChoices(); update(); });
+  const framework = select('Test framework', 'export-framework', () => update());
+  const convention = select('Convention', 'export-convention', () => update());
+  const seedId = `lab-export-seed-${++nextId}`;
+  const seed = el('input', { id: seedId, type: 'number', min: '0', max: '4294967295', step: '1', value: '1', inputmode: 'numeric', dataset: { field: 'export-seed' }, oninput: () => update() });
+  fillOptions(language.element, targets.map((t) => t.language), LANGUAGE_NAMES);
+  function syncChoices() {
+    const t = targets.find((x) => x.language === language.element.value) ?? targets[0];
+    fillOptions(framework.element, t.frameworks, FRAMEWORK_NAMES);
+    fillOptions(convention.element, t.conventions, CONVENTION_NAMES);
+  }
+  syncChoices();
+  let current = null;
+  function options() {
+    return { language: language.element.value, framework: framework.element.value, convention: convention.element.value, seed: Number(seed.value) };
+  }
+  function update() {
+    try {
+      current = core.exportTests(options());
+      setText(preview, current.text);
+      const cases = (current.text.match(/, (\d+) cases\./) ?? [])[1];
+      setText(status, `${current.filename}: ${cases} cases`);
+      download.disabled = false;
+    } catch (e) {
+      // The last good file stays in the preview; the message says what was wrong.
+      setText(status, e.message);
+      download.disabled = current === null;
+    }
+  }
+  const download = el('button', { type: 'button', class: 'primary', dataset: { action: 'export-download' }, onclick: () => {
+    if (!current) return;
+    const url = URL.createObjectURL(new Blob([current.text], { type: 'text/plain' }));
+    const a = el('a', { href: url, download: current.filename });
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+  } }, 'Download the test file');
+  update();
+  return el(
+    'section',
+    { class: 'export-panel', 'aria-label': 'Test files for your own library' },
+    el('p', { class: 'lab-note' }, 'Pick your language, test framework and convention: the core writes a test file whose cases come from the lecture’s formulas (the i, j, k table, pq and qp, the inverse of a non-unit q, RotationAxis at 0, π and 2π, R_q or its transpose, slerp with its direction check, Euler angles). Edit the adapter at the top of the file to reach your own class; a failing case prints the formula it checks. The seed picks the random cases.'),
+    el('div', { class: 'export-choices' }, language.wrap, framework.wrap, convention.wrap, el('label', { for: seedId, class: 'export-field' }, el('span', {}, 'Seed'), seed)),
+    el('div', { class: 'export-actions' }, download, status),
+    el('details', { class: 'export-details' }, el('summary', {}, 'Preview the file'), preview),
+  );
+}
+
+function numbers(values, digits) {
+  return values.map((v) => (Math.abs(v) < 0.5 * 10 ** -digits ? 0 : v).toFixed(digits)).join(', ');
+}
+
+/** The lab: one card per library for the current rotation, and the basis-change converter. */
+function labPanel() {
+  const cards = el('div', { class: 'lab-cards' });
+  const frame = select('New frame: new x, new y, new z in the playground’s axes', 'lab-frame', () => convert());
+  fillOptions(frame.element, Array.from(core.basisChanges()), {});
+  frame.element.value = 'z,-x,y';
+  const converted = el('p', { class: 'lab-converted', dataset: { readout: 'basis-change' } });
+  let last = { q: [1, 0, 0, 0], digits: 3 };
+  function convert() {
+    const { q, digits } = last;
+    try {
+      const r = core.changeBasis(q[0], q[1], q[2], q[3], frame.element.value);
+      const m = r.matrix;
+      setText(
+        converted,
+        `M = [${numbers(m.slice(0, 3), 0)}; ${numbers(m.slice(3, 6), 0)}; ${numbers(m.slice(6, 9), 0)}], det M = ${r.determinant}${r.determinant < 0 ? ' (the handedness flips, so the vector part changes sign)' : ''}. q = (${numbers(q, digits)}) in the playground’s frame is q′ = (w, det(M) M v) = (${numbers(r.quaternion, digits)}) in the new one: q′ turns M u to M R u.`,
+      );
+    } catch (e) {
+      setText(converted, e.message);
+    }
+  }
+  function show(q, digits) {
+    last = { q, digits };
+    const rows = core.conventionsLab(q[0], q[1], q[2], q[3], digits);
+    cards.replaceChildren(
+      ...rows.map((row) =>
+        el(
+          'article',
+          { class: 'lab-card', dataset: { target: row.target } },
+          el('h4', {}, row.target),
+          el(
+            'dl',
+            {},
+            el('dt', {}, 'Construct'),
+            el('dd', {}, el('code', {}, row.constructor)),
+            el('dt', {}, 'In memory'),
+            el('dd', {}, `${row.memoryOrder}: ${numbers(row.memory, digits)}`),
+            el('dt', {}, 'Euler'),
+            el('dd', {}, el('code', {}, row.euler)),
+            el('dt', {}, 'Matrix'),
+            el('dd', {}, `${row.matrixLayout}: ${numbers(row.matrix, Math.min(digits, 3))}`),
+            el('dt', {}, 'Frame'),
+            el('dd', {}, `${row.handedness}; axes ${row.frame} of the playground’s`),
+            el('dt', {}, 'Source'),
+            el('dd', { class: 'lab-source', dataset: { source: row.target } }, row.source.startsWith('https://') ? linkify(row.source) : row.source),
+            row.ambiguity ? el('dt', {}, 'Unclear') : null,
+            row.ambiguity ? el('dd', { class: 'lab-ambiguity' }, row.ambiguity) : null,
+          ),
+        ),
+      ),
+    );
+    convert();
+  }
+  const element = el(
+    'section',
+    { class: 'lab-panel', 'aria-label': 'Conventions lab' },
+    el('p', { class: 'lab-note' }, 'The playground’s frame is glTF’s: right-handed, +Y up, +Z forward. Each card converts the rotation above into that library’s frame and writes it the way the library does, with the documentation it follows; where that documentation is unclear, the card says so.'),
+    cards,
+    el('div', { class: 'lab-basis' }, el('h4', {}, 'Basis change (48 signed axis permutations)'), frame.wrap, converted),
+  );
+  return { element, show };
+}
+
+/** The addresses in a source text as links, the rest as text. */
+function linkify(text) {
+  const parts = text.split(/(https:\/\/\S+)/);
+  return parts.map((part) => {
+    if (!part.startsWith('https://')) return part;
+    const url = part.replace(/[),.']+$/, '');
+    return [el('a', { href: url, rel: 'noopener', target: '_blank' }, url), part.slice(url.length)];
+  });
+}
+
+/**
+ * Both panels, appended below the scene's picture, closed; `show(q, digits)` follows the scene.
+ * Opening either loads the module once and fills both.
+ */
+export function conventionsPanels(parent) {
+  const labBox = el('details', { class: 'lab-box', dataset: { panel: 'conventions-lab' } }, el('summary', {}, 'Conventions lab: this rotation in Unity, Unreal, DirectXMath, GLM, Eigen, glTF and the course library'));
+  const exportBox = el('details', { class: 'lab-box', dataset: { panel: 'export-tests' } }, el('summary', {}, 'Test files for your own library (C++, C#, HLSL, GLSL)'));
+  const status = el('p', { class: 'lab-load-status', role: 'status' });
+  parent.append(labBox, exportBox, status);
+  let lab = null;
+  let last = null;
+  let loading = null;
+  function open() {
+    loading ??= loadSceneCore('conventions-lab').then(
+      () => {
+        lab = labPanel();
+        labBox.append(lab.element);
+        exportBox.append(exportPanel());
+        if (last) lab.show(...last);
+        setText(status, '');
+      },
+      (e) => {
+        loading = null;
+        setText(status, `The conventions lab could not load: ${e.message}`);
+      },
+    );
+    return loading;
+  }
+  for (const box of [labBox, exportBox]) box.addEventListener('toggle', () => box.open && open());
+  return {
+    show(q, digits) {
+      last = [q, digits];
+      lab?.show(q, digits);
+    },
+    /** Loads the module and fills the panels (for tests and scripts). */
+    open,
+  };
+}
