@@ -143,6 +143,9 @@ const OVER_BUDGET = {
   benchmark: 'the benchmark module is still over the 64 kB budget (about 66.2 kB gzipped)',
 };
 
+/** `conventions_bg-AB-cdEF1.wasm` -> `conventions_bg` (Vite's 8-character hash may contain '-'). */
+const sceneOfWasm = (file) => file.replace(/_bg-[\w-]{8}\.wasm$/, '_bg');
+
 describe('a light first module: each scene loads only its own WebAssembly', () => {
   for (const id of SCENE_IDS) {
     test(`embed.html?scene=${id}: before its first frame only ${id}'s module is fetched, at most ${BUDGET} bytes gzipped`, { todo: OVER_BUDGET[id] }, async () => {
@@ -151,7 +154,7 @@ describe('a light first module: each scene loads only its own WebAssembly', () =
         await page.waitForFunction(() => window.__firstFrame > 0);
         const { firstFrame, entries } = await resources(page);
         const before = entries.filter((e) => e.file.endsWith('.wasm') && e.start <= firstFrame);
-        assert.deepEqual(before.map((e) => e.file.replace(/-[^-]+\.wasm$/, '')), [`${id}_bg`], `${id}: the .wasm requests before the first frame (${firstFrame.toFixed(0)} ms): ${JSON.stringify(before)}`);
+        assert.deepEqual(before.map((e) => sceneOfWasm(e.file)), [`${id}_bg`], `${id}: the .wasm requests before the first frame (${firstFrame.toFixed(0)} ms): ${JSON.stringify(before)}`);
         assert.ok(before[0].end <= firstFrame, `${id}: the module arrived before the first frame`);
         const gz = gzipBytes(before[0].file);
         assert.ok(gz <= BUDGET, `${id}: ${before[0].file} is ${gz} bytes gzipped, over the budget of ${BUDGET} by ${gz - BUDGET}`);
@@ -166,7 +169,7 @@ describe('a light first module: each scene loads only its own WebAssembly', () =
     const { context, page, problems } = await open(`${site.url}index.html#slerp?play=0`);
     try {
       await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
-      const wasmFiles = async () => (await resources(page)).entries.filter((e) => e.file.endsWith('.wasm')).map((e) => e.file.replace(/-[^-]+\.wasm$/, ''));
+      const wasmFiles = async () => (await resources(page)).entries.filter((e) => e.file.endsWith('.wasm')).map((e) => sceneOfWasm(e.file));
       assert.deepEqual(await wasmFiles(), ['slerp_bg'], 'index.html#slerp fetches slerp\'s module only');
       // The sidebar lists every scene before any module is loaded beyond the first.
       assert.equal(await page.locator('#scene-nav a').count(), SCENE_IDS.length, 'the sidebar lists all the scenes');
