@@ -450,3 +450,108 @@ fn the_shader_files_return_the_number_of_the_first_failing_case() {
         assert!(file.text.contains(matrix), "{}", file.filename);
     }
 }
+
+mod code_beside {
+    use super::*;
+    use quaternion_playground::export::code::{
+        code_view, rust_function, CodeInputs, CODE_FUNCTIONS, CODE_TARGETS,
+    };
+
+    fn inputs() -> CodeInputs {
+        let half = (PI / 4.0).sin();
+        CodeInputs {
+            axis: DVec3::new(0.0, 0.0, 2.0),
+            angle: PI / 2.0,
+            p: DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0), // k
+            q: DQuat::from_xyzw(0.0, 0.0, half, half),
+            t: 0.5,
+        }
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn every_function_has_code_a_live_call_and_the_rust_source_for_every_target() {
+        for function in CODE_FUNCTIONS {
+            for target in CODE_TARGETS {
+                let view = code_view(function, target, &inputs()).unwrap();
+                assert!(
+                    view.code.lines().count() >= 2,
+                    "{function}/{target}: no code"
+                );
+                assert!(
+                    !view.call.is_empty() && !view.result.is_empty(),
+                    "{function}/{target}"
+                );
+                assert!(
+                    view.rust.contains("pub fn ") && view.rust.starts_with("///"),
+                    "{function}/{target}: {}",
+                    view.rust
+                );
+                assert!(view.rust_path.starts_with("crate/"), "{}", view.rust_path);
+            }
+        }
+        let e = code_view("lerp", "vgp334", &inputs())
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(
+            e.contains("unknown function \"lerp\" for codeBeside"),
+            "{e}"
+        );
+        let e = code_view("slerp", "unreal", &inputs())
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(e.contains("unknown target \"unreal\""), "{e}");
+    }
+
+    /// By hand: RotationAxis((0, 0, 2), pi/2) = (cos 45, 0, 0, sin 45) = (0.7071, 0, 0, 0.7071);
+    /// Unity writes it x first; R_q of it has rows (0 -1 0; 1 0 0; 0 0 1), the course library
+    /// its transpose; p = k times q = 90 degrees about z: k (c + s k) = c k + s k^2 = (-s, 0, 0, c).
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_live_results_are_the_lecture_values_in_each_targets_order() {
+        let v = |f: &str, t: &str| code_view(f, t, &inputs()).unwrap();
+        assert_eq!(
+            v("rotation-axis", "vgp334").result,
+            "Quaternion(0.7071, 0.0000, 0.0000, 0.7071)"
+        );
+        assert_eq!(
+            v("rotation-axis", "unity").result,
+            "new Quaternion(0.0000, 0.0000, 0.7071, 0.7071)"
+        );
+        assert_eq!(
+            v("rotation-axis", "unity").call,
+            "Quaternion.AngleAxis(90.0000f, new Vector3(0.0000, 0.0000, 2.0000))"
+        );
+        assert_eq!(
+            v("rotation-quaternion", "glm").result,
+            "rows of R_q: [0.0000 -1.0000 0.0000; 1.0000 0.0000 0.0000; 0.0000 0.0000 1.0000]"
+        );
+        assert_eq!(v("rotation-quaternion", "vgp334").result, "rows of R_q transposed: [0.0000 1.0000 0.0000; -1.0000 0.0000 0.0000; 0.0000 0.0000 1.0000]");
+        assert_eq!(
+            v("hamilton-product", "glm").result,
+            "glm::quat(-0.7071, 0.0000, 0.0000, 0.7071)"
+        );
+        // Slerp(k, 90 degrees about z, 1/2): k . q = sin 45 > 0, halfway on the arc.
+        let s = glam::DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0).slerp(inputs().q, 0.5);
+        assert_eq!(
+            v("slerp", "hlsl").result,
+            format!(
+                "float4({:.4}, {:.4}, {:.4}, {:.4})",
+                s.x + 0.0,
+                s.y + 0.0,
+                s.z,
+                s.w
+            )
+        );
+    }
+
+    #[wasm_bindgen_test(unsupported = test)]
+    fn the_rust_source_is_the_whole_function_with_its_doc_comment() {
+        let src = "/// One.\n/// Two.\npub fn f(x: f64) -> f64 {\n    x\n}\n\npub fn g() {}\n";
+        assert_eq!(
+            rust_function(src, "f").as_deref(),
+            Some("/// One.\n/// Two.\npub fn f(x: f64) -> f64 {\n    x\n}")
+        );
+        assert_eq!(rust_function(src, "h"), None);
+    }
+}

@@ -99,3 +99,90 @@ pub fn export_targets() -> Result<ExportTargets, JsError> {
     }
     Ok(JsValue::from(list).unchecked_into())
 }
+
+/// A number field of `options`, or `default` when it is absent.
+fn number(options: &JsValue, name: &str, default: f64) -> Result<f64, JsError> {
+    let value = Reflect::get(options, &JsValue::from_str(name)).unwrap_or(JsValue::UNDEFINED);
+    if value.is_undefined() {
+        return Ok(default);
+    }
+    value
+        .as_f64()
+        .filter(|v| v.is_finite())
+        .ok_or_else(|| JsError::new(&format!("codeBeside needs {name} as a finite number")))
+}
+
+/// A field of `options` given as `[w, x, y, z]` (or `[x, y, z]` for the axis).
+fn numbers<const N: usize>(
+    options: &JsValue,
+    name: &str,
+    default: [f64; N],
+) -> Result<[f64; N], JsError> {
+    let value = Reflect::get(options, &JsValue::from_str(name)).unwrap_or(JsValue::UNDEFINED);
+    if value.is_undefined() {
+        return Ok(default);
+    }
+    let bad = || JsError::new(&format!("codeBeside needs {name} as {N} finite numbers"));
+    if !Array::is_array(&value) {
+        return Err(bad());
+    }
+    let array = Array::from(&value);
+    if array.length() as usize != N {
+        return Err(bad());
+    }
+    let mut out = [0.0; N];
+    for (i, slot) in out.iter_mut().enumerate() {
+        *slot = array
+            .get(i as u32)
+            .as_f64()
+            .filter(|v| v.is_finite())
+            .ok_or_else(bad)?;
+    }
+    Ok(out)
+}
+
+/// The code beside the math: `codeBeside({ function, target, axis, angle, p, q, t })` gives
+/// `{ code, call, result, rust, rustPath }`: the lecture's function (`"rotation-axis"`,
+/// `"rotation-quaternion"`, `"hamilton-product"`, `"slerp"`) as written for the target
+/// (`"vgp334"`, `"glm"`, `"unity"`, `"hlsl"`), a call with the given values (quaternions as
+/// `[w, x, y, z]`, radians) and its result in that target's order, and the core's Rust source
+/// of the same function (in `rustPath`).
+///
+/// Errors: an unknown function or target, named; a zero axis or quaternion; a value that is not
+/// a finite number.
+#[wasm_bindgen(js_name = codeBeside)]
+pub fn code_beside(options: &JsValue) -> Result<JsValue, JsError> {
+    use crate::export::code::{code_view, CodeInputs};
+    use crate::quaternion::quaternion;
+    if !options.is_object() || Array::is_array(options) {
+        return Err(JsError::new(
+            "codeBeside needs an object such as { function: \"rotation-axis\", target: \"vgp334\", axis: [0, 0, 1], angle: 1 }",
+        ));
+    }
+    let function = Reflect::get(options, &JsValue::from_str("function"))
+        .ok()
+        .and_then(|v| v.as_string())
+        .unwrap_or_default();
+    let target = Reflect::get(options, &JsValue::from_str("target"))
+        .ok()
+        .and_then(|v| v.as_string())
+        .unwrap_or_default();
+    let axis = numbers(options, "axis", [0.0, 0.0, 1.0])?;
+    let p = numbers(options, "p", [1.0, 0.0, 0.0, 0.0])?;
+    let q = numbers(options, "q", [1.0, 0.0, 0.0, 0.0])?;
+    let inputs = CodeInputs {
+        axis: glam::DVec3::from_array(axis),
+        angle: number(options, "angle", 0.0)?,
+        p: quaternion(p[0], p[1], p[2], p[3]),
+        q: quaternion(q[0], q[1], q[2], q[3]),
+        t: number(options, "t", 0.5)?,
+    };
+    let view = code_view(&function, &target, &inputs).map_err(|e| JsError::new(&e.to_string()))?;
+    let object = Object::new();
+    set(&object, "code", &JsValue::from_str(view.code))?;
+    set(&object, "call", &JsValue::from_str(&view.call))?;
+    set(&object, "result", &JsValue::from_str(&view.result))?;
+    set(&object, "rust", &JsValue::from_str(&view.rust))?;
+    set(&object, "rustPath", &JsValue::from_str(view.rust_path))?;
+    Ok(object.into())
+}

@@ -35,11 +35,11 @@ pub mod complex;
 #[cfg(feature = "scene-conventions")]
 pub mod conventions;
 // A module of one scene uses only some of these.
-#[cfg(any(feature = "api", feature = "scene-conventions-lab"))]
+#[cfg(feature = "scene-conventions-lab")]
 mod conventions_lab;
 #[allow(dead_code)]
 mod convert;
-#[cfg(any(feature = "api", feature = "scene-conventions-lab"))]
+#[cfg(feature = "scene-conventions-lab")]
 mod export;
 #[cfg(feature = "scene-gimbal")]
 pub mod gimbal;
@@ -77,12 +77,12 @@ pub use calculator::{calculator_functions, evaluate};
 pub use complex::ComplexScene;
 #[cfg(feature = "scene-conventions")]
 pub use conventions::ConventionsScene;
-#[cfg(any(feature = "api", feature = "scene-conventions-lab"))]
+#[cfg(feature = "scene-conventions-lab")]
 pub use conventions_lab::{basis_change_names, change_basis_js, conventions_lab};
 #[allow(unused_imports)]
 pub(crate) use convert::{array, finite_all, js, vector};
-#[cfg(any(feature = "api", feature = "scene-conventions-lab"))]
-pub use export::{export_targets, export_tests};
+#[cfg(feature = "scene-conventions-lab")]
+pub use export::{code_beside, export_targets, export_tests};
 #[cfg(feature = "scene-gimbal")]
 pub use gimbal::GimbalScene;
 #[cfg(feature = "scene-pros-cons")]

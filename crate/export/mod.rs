@@ -14,6 +14,7 @@
 //! (`UnityEngine`); HLSL and GLSL as a function that returns how many cases failed.
 
 pub mod cases;
+pub mod code;
 mod cpp;
 mod csharp;
 mod shader;
@@ -162,6 +163,8 @@ pub enum ExportError {
     BadSeed { given: String },
     /// The core refused an input (cannot happen for the built-in cases).
     Math(crate::MathError),
+    /// A code view's function or target is unknown ([`code::code_view`]).
+    UnknownCode { message: String },
 }
 
 impl fmt::Display for ExportError {
@@ -180,6 +183,7 @@ impl fmt::Display for ExportError {
                 "the seed {given} for exportTests must be an integer from 0 to 4294967295"
             ),
             ExportError::Math(e) => write!(f, "{e}"),
+            ExportError::UnknownCode { message } => write!(f, "{message}"),
         }
     }
 }

@@ -1,7 +1,8 @@
-// The Conventions scene's lab and test-file export panels, in headless Chromium (one browser,
-// one page): closed, they load nothing; opened, every library card cites its source and follows
+// The Conventions scene's lab, test-file export and code panels, in headless Chromium (one
+// browser, one page): closed, they load nothing; opened, every library card cites its source and follows
 // the scene's rotation; the downloaded file is byte for byte what exportTests gives in node
 // (web/pkg, not the page's module); a bad seed shows a message and keeps the last good file;
+// the code view shows the lecture function with the scene's values and the core's Rust source;
 // axe-core finds nothing serious with the panels open. Screenshots at 1280x720 and 390x844:
 // test-results/screenshots/conventions-lab-*.png.
 import { after, before, test } from 'node:test';
@@ -56,6 +57,18 @@ test('the conventions lab and the export panel: sources, live values, the downlo
     // The basis change to Unreal's frame (z,-x,y, det -1): v = (0, 0, s) -> -(s, 0, 0).
     assert.match(await page.locator('[data-readout="basis-change"]').textContent(), /det M = -1.*q′ = \(w, det\(M\) M v\) = \(0\.7071, -0\.7071, 0\.0000, 0\.0000\)/);
     await screenshot(page, 'conventions-lab-1280');
+
+    // The code beside the math, with the scene's values: by hand, RotationAxis(z, pi/2) =
+    // (cos 45, 0, 0, sin 45), and Unity constructs it x first.
+    await page.locator('[data-panel="code-beside"] > summary').click();
+    await page.locator('[data-field="code-target"]').selectOption('vgp334');
+    await page.locator('[data-field="code-function"]').selectOption('rotation-axis');
+    assert.equal(await page.locator('[data-readout="code-call"]').textContent(), 'Quaternion::RotationAxis({0.0000, 0.0000, 1.0000}, 1.5708) → Quaternion(0.7071, 0.0000, 0.0000, 0.7071)');
+    await page.locator('[data-field="code-target"]').selectOption('unity');
+    assert.match(await page.locator('[data-readout="code-call"]').textContent(), /→ new Quaternion\(0\.0000, 0\.0000, 0\.7071, 0\.7071\)$/);
+    assert.match(await page.locator('.code-view').textContent(), /Quaternion\.AngleAxis/);
+    await page.locator('[data-panel="code-beside"] .export-details > summary').click();
+    assert.match(await page.locator('[data-panel="code-beside"] .export-details pre').textContent(), /^\/\/\/ The axis-angle quaternion[\s\S]*pub fn rotation_axis\(/);
 
     await page.locator('[data-panel="export-tests"] > summary').click();
     const choose = async (field, value) => page.locator(`[data-field="${field}"]`).selectOption(value);

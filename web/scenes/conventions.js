@@ -45,7 +45,7 @@ function setup({ ui, settings, f }) {
         formulas.row,
         `\\begin{gathered} v\\,R_q^{\\mathsf T} = ${f.tex.matrix([r.vector], d)}\\, ${f.tex.matrix(block3(r.rowMatrix), d)} \\\\ = ${f.tex.matrix([r.rowImage], d)} \\end{gathered}`,
       );
-      panels.show(Array.from(r.q), Math.min(4, settings.get().digits));
+      panels.show({ q: Array.from(r.q), axis: Array.from(r.axis), angle: r.angle, vector: Array.from(r.vector), digits: Math.min(4, settings.get().digits) });
     },
   };
 }

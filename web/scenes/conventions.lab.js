@@ -1,10 +1,12 @@
-// The Conventions scene's two panels below the picture (web/scenes/conventions.js):
+// The Conventions scene's panels below the picture (web/scenes/conventions.js):
 //  - the conventions lab: the scene's rotation as each library holds it (core.conventionsLab),
 //    each card citing its documentation, and a basis change to any of the 48 signed axis
 //    permutations (core.changeBasis);
 //  - test files for a student's own library: language, framework, convention and seed, and a
-//    download of core.exportTests' text (README, "Test files for your own library").
-// Every number and every text comes from the core; this file only lays them out. Both panels
+//    download of core.exportTests' text (README, "Test files for your own library");
+//  - the code beside the math: the lecture's functions in a target library, with the scene's
+//    values, and the core's Rust source (core.codeBeside).
+// Every number and every text comes from the core; this file only lays them out. The panels
 // start closed: opening one loads their WebAssembly module, 'conventions-lab' (Cargo feature
 // scene-conventions-lab), so the Conventions scene's own module stays light.
 import { el, setText } from '../lib/dom.js';
@@ -151,6 +153,55 @@ function labPanel() {
   return { element, show };
 }
 
+const TARGET_NAMES = { vgp334: 'VGP334 course library (C++)', glm: 'GLM (C++)', unity: 'Unity (C#)', hlsl: 'HLSL' };
+const FUNCTION_NAMES = { 'rotation-axis': 'Quaternion::RotationAxis', 'rotation-quaternion': 'Matrix4::RotationQuaternion', 'hamilton-product': 'the Hamilton product q v', slerp: 'Slerp(1, q, 1/2)' };
+
+/**
+ * The code beside the math: the lecture's function in the chosen target, called with the
+ * scene's values (the axis and angle, q, and v as the pure quaternion (0, v)), its result, and
+ * the core's Rust source one click away.
+ */
+function codePanel() {
+  const target = select('Target', 'code-target', () => render());
+  const fn = select('Function', 'code-function', () => render());
+  fillOptions(target.element, Object.keys(TARGET_NAMES), TARGET_NAMES);
+  fillOptions(fn.element, Object.keys(FUNCTION_NAMES), FUNCTION_NAMES);
+  const code = el('pre', { class: 'export-preview code-view', tabindex: '0', 'aria-label': 'The function in the chosen target' });
+  const call = el('p', { class: 'code-call', dataset: { readout: 'code-call' } });
+  const rustSummary = el('summary', {}, 'The core’s Rust source');
+  const rust = el('pre', { class: 'export-preview', tabindex: '0', 'aria-label': 'The core’s Rust source of the function' });
+  let values = null;
+  function render() {
+    if (!values) return;
+    const { q, axis, angle, vector } = values;
+    try {
+      const view = core.codeBeside({ function: fn.element.value, target: target.element.value, axis, angle, p: q, q: [0, ...vector], t: 0.5, ...(fn.element.value === 'slerp' ? { p: [1, 0, 0, 0], q } : {}) });
+      setText(code, view.code);
+      setText(call, `${view.call} → ${view.result}`);
+      setText(rustSummary, `The core’s Rust source (${view.rustPath})`);
+      setText(rust, view.rust);
+    } catch (e) {
+      setText(call, e.message);
+    }
+  }
+  const element = el(
+    'section',
+    { class: 'export-panel', 'aria-label': 'The code beside the math' },
+    el('p', { class: 'lab-note' }, 'The lecture’s function as the chosen library writes it, called with this scene’s values, and what it returns in that library’s order.'),
+    el('div', { class: 'export-choices' }, target.wrap, fn.wrap),
+    code,
+    call,
+    el('details', { class: 'export-details' }, rustSummary, rust),
+  );
+  return {
+    element,
+    show(v) {
+      values = v;
+      render();
+    },
+  };
+}
+
 /** The addresses in a source text as links, the rest as text. */
 function linkify(text) {
   const parts = text.split(/(https:\/\/\S+)/);
@@ -162,24 +213,31 @@ function linkify(text) {
 }
 
 /**
- * Both panels, appended below the scene's picture, closed; `show(q, digits)` follows the scene.
- * Opening either loads the module once and fills both.
+ * The three panels, appended below the scene's picture, closed; `show(values)` follows the
+ * scene. Opening any loads the module once and fills them all.
  */
 export function conventionsPanels(parent) {
   const labBox = el('details', { class: 'lab-box', dataset: { panel: 'conventions-lab' } }, el('summary', {}, 'Conventions lab: this rotation in Unity, Unreal, DirectXMath, GLM, Eigen, glTF and the course library'));
   const exportBox = el('details', { class: 'lab-box', dataset: { panel: 'export-tests' } }, el('summary', {}, 'Test files for your own library (C++, C#, HLSL, GLSL)'));
+  const codeBox = el('details', { class: 'lab-box', dataset: { panel: 'code-beside' } }, el('summary', {}, 'The code beside the math: RotationAxis, RotationQuaternion, the product and slerp in your library'));
   const status = el('p', { class: 'lab-load-status', role: 'status' });
-  parent.append(labBox, exportBox, status);
+  parent.append(labBox, exportBox, codeBox, status);
   let lab = null;
+  let code = null;
   let last = null;
   let loading = null;
   function open() {
     loading ??= loadSceneCore('conventions-lab').then(
       () => {
         lab = labPanel();
+        code = codePanel();
         labBox.append(lab.element);
         exportBox.append(exportPanel());
-        if (last) lab.show(...last);
+        codeBox.append(code.element);
+        if (last) {
+          lab.show(last.q, last.digits);
+          code.show(last);
+        }
         setText(status, '');
       },
       (e) => {
@@ -189,11 +247,13 @@ export function conventionsPanels(parent) {
     );
     return loading;
   }
-  for (const box of [labBox, exportBox]) box.addEventListener('toggle', () => box.open && open());
+  for (const box of [labBox, exportBox, codeBox]) box.addEventListener('toggle', () => box.open && open());
   return {
-    show(q, digits) {
-      last = [q, digits];
-      lab?.show(q, digits);
+    /** `{ q, axis, angle, vector, digits }`: the scene's rotation and vector. */
+    show(values) {
+      last = values;
+      lab?.show(values.q, values.digits);
+      code?.show(values);
     },
     /** Loads the module and fills the panels (for tests and scripts). */
     open,
