@@ -6,13 +6,14 @@
 //! column vectors (`v' = M v`); right-handed; `pq` applies `q` first when rotating.
 //!
 //! The math modules ([`complex`], [`quaternion`], [`rotation`], [`matrix`], [`euler`],
-//! [`interpolation`], [`scene`], and the f32 batch kernels [`batch`]) have no web types and are tested natively and in the browser.
+//! [`interpolation`], [`stereographic`], [`scene`], and the f32 batch kernels [`batch`]) have no web types and are tested natively and in the browser.
 
 pub mod batch;
 pub mod bindings;
 pub mod calculator;
 pub mod complex;
 pub mod conventions_lab;
+pub mod decimal;
 pub mod error;
 pub mod euler;
 pub mod export;
@@ -25,5 +26,6 @@ pub mod renderer;
 pub mod rotation;
 pub mod scene;
 pub mod scenes;
+pub mod stereographic;
 
 pub use error::{MathError, MathResult};

@@ -43,6 +43,8 @@ mod convert;
 mod export;
 #[cfg(feature = "scene-gimbal")]
 pub mod gimbal;
+#[cfg(feature = "scene-hypersphere")]
+pub mod hypersphere;
 pub mod js;
 #[cfg(feature = "scene-pros-cons")]
 pub mod pros_cons;
@@ -85,6 +87,8 @@ pub(crate) use convert::{array, finite_all, js, vector};
 pub use export::{code_beside, export_targets, export_tests};
 #[cfg(feature = "scene-gimbal")]
 pub use gimbal::GimbalScene;
+#[cfg(feature = "scene-hypersphere")]
+pub use hypersphere::HypersphereScene;
 #[cfg(feature = "scene-pros-cons")]
 pub use pros_cons::ProsConsScene;
 #[cfg(feature = "scene-slerp")]
