@@ -374,7 +374,7 @@ fn specs() -> [Spec; 9] {
 }
 
 fn fill(template: &str, q: [f64; 4], digits: usize) -> String {
-    let n = |v: f64| format!("{:.*}", digits, v + 0.0);
+    let n = |v: f64| crate::decimal::fixed(v + 0.0, digits);
     template
         .replace("{w}", &n(q[0]))
         .replace("{x}", &n(q[1]))
@@ -385,7 +385,7 @@ fn fill(template: &str, q: [f64; 4], digits: usize) -> String {
 fn fill_three(template: &str, values: [f64; 3], digits: usize) -> String {
     let mut out = template.to_string();
     for v in values {
-        out = out.replacen("{}", &format!("{:.*}", digits, v + 0.0), 1);
+        out = out.replacen("{}", &crate::decimal::fixed(v + 0.0, digits), 1);
     }
     out
 }

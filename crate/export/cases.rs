@@ -11,6 +11,7 @@ use std::f64::consts::PI;
 
 use glam::{DQuat, DVec3};
 
+use crate::decimal::display;
 use crate::euler::{from_euler, EulerOrder};
 use crate::interpolation::{slerp, Path};
 use crate::matrix::to_rows;
@@ -341,7 +342,7 @@ pub fn cases(convention: &Convention, seed: u32) -> MathResult<Vec<Case>> {
         let angle = rng.range(-3.0, 3.0);
         push(
             &format!("rotation_axis_seeded_{n}"),
-            format!("RotationAxis of a seeded axis and angle {angle}"),
+            format!("RotationAxis of a seeded axis and angle {}", display(angle)),
             AXIS_ANGLE,
             TOL_TRIG,
             Operation::RotationAxis {
@@ -439,8 +440,9 @@ pub fn cases(convention: &Convention, seed: u32) -> MathResult<Vec<Case>> {
         push(
             id,
             format!(
-                "Slerp(1, 90 degrees about z, {t}) = {} degrees about z",
-                90.0 * t
+                "Slerp(1, 90 degrees about z, {}) = {} degrees about z",
+                display(t),
+                display(90.0 * t)
             ),
             SLERP,
             TOL_SLERP,
@@ -476,7 +478,8 @@ pub fn cases(convention: &Convention, seed: u32) -> MathResult<Vec<Case>> {
         push(
             id,
             format!(
-                "Slerp(30 degrees about x, -(150 degrees about x), {t}): Dot < 0, so the short way"
+                "Slerp(30 degrees about x, -(150 degrees about x), {}): Dot < 0, so the short way",
+                display(t)
             ),
             SLERP_SIGN,
             TOL_SLERP,
@@ -493,7 +496,7 @@ pub fn cases(convention: &Convention, seed: u32) -> MathResult<Vec<Case>> {
     let ts = rng.range(0.1, 0.9);
     push(
         "slerp_seeded",
-        format!("Slerp of two seeded rotations at t = {ts}"),
+        format!("Slerp of two seeded rotations at t = {}", display(ts)),
         SLERP,
         TOL_SLERP,
         Operation::Slerp {
@@ -554,5 +557,5 @@ fn unit_name(q: DQuat) -> String {
 /// A number for a title: at most 6 decimals, no trailing zeros, no `-0`.
 pub(crate) fn short(value: f64) -> String {
     let rounded = (value * 1e6).round() / 1e6 + 0.0;
-    format!("{rounded}")
+    display(rounded)
 }

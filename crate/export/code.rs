@@ -92,7 +92,7 @@ fn code(function: &str, target: &str) -> &'static str {
 }
 
 fn n(v: f64) -> String {
-    format!("{:.4}", v + 0.0)
+    crate::decimal::fixed(v + 0.0, 4)
 }
 
 /// A quaternion in the target's order: `(w, x, y, z)` for the course library and GLM's

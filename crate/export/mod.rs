@@ -218,7 +218,7 @@ pub fn seed(value: f64) -> Result<u32, ExportError> {
         Ok(value as u32)
     } else {
         Err(ExportError::BadSeed {
-            given: format!("{value}"),
+            given: crate::decimal::display(value),
         })
     }
 }
@@ -327,7 +327,7 @@ impl Header<'_> {
 /// A number as a floating-point literal that round-trips: `0.5`, `-60.0`, `1e-6` (never `-0`).
 pub(crate) fn literal(value: f64) -> String {
     let v = value + 0.0;
-    let text = format!("{v:?}");
+    let text = crate::decimal::debug(v);
     if text.contains('.') || text.contains('e') || text.contains("inf") || text.contains("NaN") {
         text
     } else {

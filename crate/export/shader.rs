@@ -203,7 +203,8 @@ pub(crate) fn write(header: &Header, cases: &[Case], dialect: Dialect) -> String
         out.push_str(&format!("// {line}\n"));
     }
     out.push_str(&format!(
-        "// Shader tolerances are the listed ones times {GPU_FACTOR} (GPU sin, cos and sqrt are less exact).\n"
+        "// Shader tolerances are the listed ones times {} (GPU sin, cos and sqrt are less exact).\n",
+        crate::decimal::display(GPU_FACTOR)
     ));
     out.push_str("// Call qp_first_failed_case() (0 when every case passes) or qp_failed_cases() from a test\n// shader and write the number to a pixel or a buffer. The cases, by number:\n");
     for (n, case, _) in &kept {
