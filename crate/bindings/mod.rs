@@ -37,8 +37,12 @@ pub mod conventions;
 #[cfg(any(feature = "exercise", feature = "scene-exercise"))]
 pub mod exercise;
 // A module of one scene uses only some of these.
+#[cfg(feature = "scene-conventions-lab")]
+mod conventions_lab;
 #[allow(dead_code)]
 mod convert;
+#[cfg(feature = "scene-conventions-lab")]
+mod export;
 #[cfg(feature = "scene-gimbal")]
 pub mod gimbal;
 #[cfg(feature = "scene-hypersphere")]
@@ -46,6 +50,11 @@ pub mod hypersphere;
 pub mod js;
 #[cfg(feature = "scene-pros-cons")]
 pub mod pros_cons;
+// The conventions-lab module (not a scene) has no scene class.
+#[cfg_attr(
+    feature = "scene-conventions-lab",
+    allow(unused_macros, unused_imports)
+)]
 mod scene_class;
 #[cfg(feature = "scene-slerp")]
 pub mod slerp;
@@ -72,12 +81,16 @@ pub use calculator::{calculator_functions, evaluate};
 pub use complex::ComplexScene;
 #[cfg(feature = "scene-conventions")]
 pub use conventions::ConventionsScene;
+#[cfg(feature = "scene-conventions-lab")]
+pub use conventions_lab::{basis_change_names, change_basis_js, conventions_lab};
 #[allow(unused_imports)]
 pub(crate) use convert::{array, finite_all, js, vector};
 #[cfg(feature = "scene-exercise")]
 pub use exercise::ExerciseScene;
 #[cfg(feature = "exercise")]
 pub use exercise::{check_answer, create_exercise, exercise_types, student_seed};
+#[cfg(feature = "scene-conventions-lab")]
+pub use export::{code_beside, export_targets, export_tests};
 #[cfg(feature = "scene-gimbal")]
 pub use gimbal::GimbalScene;
 #[cfg(feature = "scene-hypersphere")]

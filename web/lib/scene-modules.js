@@ -25,6 +25,8 @@ const MODULES = {
   exercise: [() => import('../pkg-scenes/exercise/exercise.js'), new URL('../pkg-scenes/exercise/exercise_bg.wasm', import.meta.url).href],
   benchmark: [() => import('../pkg-scenes/benchmark/benchmark.js'), new URL('../pkg-scenes/benchmark/benchmark_bg.wasm', import.meta.url).href],
   hypersphere: [() => import('../pkg-scenes/hypersphere/hypersphere.js'), new URL('../pkg-scenes/hypersphere/hypersphere_bg.wasm', import.meta.url).href],
+  // Not a scene: the Conventions page's lab and test-file export, loaded when a panel opens.
+  'conventions-lab': [() => import('../pkg-scenes/conventions-lab/conventions-lab.js'), new URL('../pkg-scenes/conventions-lab/conventions-lab_bg.wasm', import.meta.url).href],
 };
 
 /** @type {Map<string, Promise<any>>} */
