@@ -734,7 +734,8 @@ impl Pen<'_> {
         self.pieces(&[vec![a, b]], paint, bias);
     }
 
-    fn dot(&mut self, p: DVec3, radius: f64, color: Rgb) {
+    /// A circle of `radius` (before emphasis) at `p`, drawn just in front of what is at its depth.
+    fn circle(&mut self, p: DVec3, radius: f64, paint: Paint) {
         if let Some([x, y, depth]) = self.visible(p) {
             self.drawn.push(Drawn {
                 depth: depth - 0.1,
@@ -742,22 +743,25 @@ impl Pen<'_> {
                     center: [x, y],
                     radius: radius * self.e,
                 },
-                paint: Paint::fill(color, 1.0).with_stroke(BACKGROUND, 1.0, 1.5),
+                paint,
             });
         }
     }
 
+    fn dot(&mut self, p: DVec3, radius: f64, color: Rgb) {
+        self.circle(
+            p,
+            radius,
+            Paint::fill(color, 1.0).with_stroke(BACKGROUND, 1.0, 1.5),
+        );
+    }
+
     fn ring(&mut self, p: DVec3, radius: f64, color: Rgb) {
-        if let Some([x, y, depth]) = self.visible(p) {
-            self.drawn.push(Drawn {
-                depth: depth - 0.1,
-                shape: Shape::Circle {
-                    center: [x, y],
-                    radius: radius * self.e,
-                },
-                paint: Paint::fill(BACKGROUND, 0.7).with_stroke(color, 1.0, 2.2),
-            });
-        }
+        self.circle(
+            p,
+            radius,
+            Paint::fill(BACKGROUND, 0.7).with_stroke(color, 1.0, 2.2),
+        );
     }
 
     fn square(&mut self, p: DVec3, half: f64, color: Rgb) {
