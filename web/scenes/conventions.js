@@ -7,7 +7,7 @@ import { defineScene, param, control } from '../lib/scene-kit.js';
 import { el } from '../lib/dom.js';
 import { renderFormula } from '../lib/formula.js';
 import { settingsControl } from './conventions.parts.js';
-import { conventionsPanels } from './conventions.lab.js';
+import { conventionsPanels } from '../lib/conventions-lab.js';
 
 /** The upper-left 3x3 block of 16 numbers given row by row. */
 const block3 = (m) => [0, 1, 2].map((r) => [0, 1, 2].map((c) => m[4 * r + c]));
@@ -33,7 +33,7 @@ function setup({ ui, settings, f }) {
     'A positive angle turns counter-clockwise seen from the tip of the axis: point your right thumb along the axis a, and your fingers curl the positive way (the curled arrow +θ). At the starting camera x points right, y up and z towards you.',
   );
   ui.stage.append(handedness, ui.formula);
-  // The conventions lab and the test-file export (conventions.lab.js).
+  // The conventions lab and the test-file export (lib/conventions-lab.js).
   const panels = conventionsPanels(ui.stage);
   return {
     show(state, r) {

@@ -1,4 +1,5 @@
-// The Conventions scene's panels below the picture (web/scenes/conventions.js):
+// The Conventions scene's panels below the picture (web/scenes/conventions.js), not a scene
+// declaration, so it lives here with the kit:
 //  - the conventions lab: the scene's rotation as each library holds it (core.conventionsLab),
 //    each card citing its documentation, and a basis change to any of the 48 signed axis
 //    permutations (core.changeBasis);
@@ -9,8 +10,8 @@
 // Every number and every text comes from the core; this file only lays them out. The panels
 // start closed: opening one loads their WebAssembly module, 'conventions-lab' (Cargo feature
 // scene-conventions-lab), so the Conventions scene's own module stays light.
-import { el, setText } from '../lib/dom.js';
-import { coreOf, loadSceneCore } from '../lib/scene-modules.js';
+import { el, setText } from './dom.js';
+import { coreOf, loadSceneCore } from './scene-modules.js';
 
 const core = coreOf('conventions-lab');
 let nextId = 0;
