@@ -105,3 +105,35 @@ test('the conventions lab and the export panel: sources, live values, the downlo
     await context.close();
   }
 });
+
+// The code beside the math under the axis-angle, algebra and slerp scenes, with each scene's own
+// values; the results by hand: RotationAxis(z, π/2) = (cos π/4, 0, 0, sin π/4); ij = k;
+// slerp from 1 to the turn by 3 rad about z, at t = 1/2, is the turn by 1.5 rad:
+// (cos 0.75, 0, 0, sin 0.75) = (0.7317, 0, 0, 0.6816).
+test('the code beside the math in the axis-angle, algebra and slerp scenes follows their values', async () => {
+  const { context, page, problems } = await openPage(suite.browser, `${suite.server.url}#axis-angle?axis=0,0,1&angle=1.5707963&play=0`, { viewport: { width: 1280, height: 720 } });
+  try {
+    const cases = [
+      ['axis-angle', '#axis-angle?axis=0,0,1&angle=1.5707963&play=0', 'rotation-axis', /→ Quaternion\(0\.7071, 0\.0000, 0\.0000, 0\.7071\)$/],
+      ['algebra', '#algebra?p=0,1,0,0&q=0,0,1,0', 'hamilton-product', /→ Quaternion\(0\.0000, 0\.0000, 0\.0000, 1\.0000\)$/],
+      ['slerp', '#slerp?start=1,0,0,0&end=0,0,1,3&t=0.5&play=0', 'slerp', /→ Quaternion\(0\.7317, 0\.0000, 0\.0000, 0\.6816\)$/],
+    ];
+    for (const [scene, hash, fn, expected] of cases) {
+      await page.goto(`${suite.server.url}${hash}`);
+      await page.waitForFunction((id) => window.__qp?.scene === id, scene);
+      const box = page.locator('[data-panel="code-beside"]');
+      assert.equal(await box.locator('pre').count(), 0, `${scene}: closed, the code view is not built`);
+      await box.locator('> summary').click();
+      await page.locator('[data-field="code-target"]').selectOption('vgp334');
+      assert.deepEqual(await page.locator('[data-field="code-function"] option').evaluateAll((o) => o.map((x) => x.value)), scene === 'axis-angle' ? ['rotation-axis', 'rotation-quaternion'] : [fn], `${scene}: the functions it offers`);
+      await page.locator('[data-field="code-function"]').selectOption(fn);
+      await page.waitForFunction(() => document.querySelector('[data-readout="code-call"]')?.textContent.includes('→'));
+      const call = await page.locator('[data-readout="code-call"]').textContent();
+      assert.match(call, expected, `${scene}: the call with the scene's values`);
+    }
+    await screenshot(page, 'code-beside-slerp-1280');
+    await assertNoProblems(page, problems, 'the code views');
+  } finally {
+    await context.close();
+  }
+});

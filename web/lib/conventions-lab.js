@@ -155,18 +155,25 @@ function labPanel() {
 }
 
 const TARGET_NAMES = { vgp334: 'VGP334 course library (C++)', glm: 'GLM (C++)', unity: 'Unity (C#)', hlsl: 'HLSL' };
-const FUNCTION_NAMES = { 'rotation-axis': 'Quaternion::RotationAxis', 'rotation-quaternion': 'Matrix4::RotationQuaternion', 'hamilton-product': 'the Hamilton product q v', slerp: 'Slerp(1, q, 1/2)' };
+const FUNCTION_NAMES = { 'rotation-axis': 'Quaternion::RotationAxis', 'rotation-quaternion': 'Matrix4::RotationQuaternion', 'hamilton-product': 'the Hamilton product', slerp: 'Slerp' };
 
 /**
  * The code beside the math: the lecture's function in the chosen target, called with the
  * scene's values (the axis and angle, q, and v as the pure quaternion (0, v)), its result, and
  * the core's Rust source one click away.
  */
-function codePanel() {
+/** The Conventions scene's values as codeBeside's inputs: q as p, and v as the pure quaternion (0, v). */
+const conventionsInputs = (fn, { q, axis, angle, vector }) => (fn === 'slerp' ? { axis, angle, p: [1, 0, 0, 0], q, t: 0.5 } : { axis, angle, p: q, q: [0, ...vector], t: 0.5 });
+
+/**
+ * The code beside the math, for `functions` (keys of FUNCTION_NAMES); `inputs(fn, values)` gives
+ * codeBeside's `{ axis, angle, p, q, t }` from what the scene shows.
+ */
+function codePanel({ functions = Object.keys(FUNCTION_NAMES), inputs = conventionsInputs } = {}) {
   const target = select('Target', 'code-target', () => render());
   const fn = select('Function', 'code-function', () => render());
   fillOptions(target.element, Object.keys(TARGET_NAMES), TARGET_NAMES);
-  fillOptions(fn.element, Object.keys(FUNCTION_NAMES), FUNCTION_NAMES);
+  fillOptions(fn.element, functions, FUNCTION_NAMES);
   const code = el('pre', { class: 'export-preview code-view', tabindex: '0', 'aria-label': 'The function in the chosen target' });
   const call = el('p', { class: 'code-call', dataset: { readout: 'code-call' } });
   const rustSummary = el('summary', {}, 'The core’s Rust source');
@@ -174,9 +181,8 @@ function codePanel() {
   let values = null;
   function render() {
     if (!values) return;
-    const { q, axis, angle, vector } = values;
     try {
-      const view = core.codeBeside({ function: fn.element.value, target: target.element.value, axis, angle, p: q, q: [0, ...vector], t: 0.5, ...(fn.element.value === 'slerp' ? { p: [1, 0, 0, 0], q } : {}) });
+      const view = core.codeBeside({ function: fn.element.value, target: target.element.value, ...inputs(fn.element.value, values) });
       setText(code, view.code);
       setText(call, `${view.call} → ${view.result}`);
       setText(rustSummary, `The core’s Rust source (${view.rustPath})`);
@@ -257,6 +263,43 @@ export function conventionsPanels(parent) {
       code?.show(values);
     },
     /** Loads the module and fills the panels (for tests and scripts). */
+    open,
+  };
+}
+
+/**
+ * The code beside the math under another scene's picture (axis-angle, algebra, slerp): a closed
+ * panel for `functions`; opening it loads the module. `show(values)` follows the scene, and
+ * `inputs(fn, values)` turns its values into codeBeside's inputs.
+ * @param {HTMLElement} parent
+ * @param {{ functions: string[], inputs: (fn: string, values: any) => object }} options
+ */
+export function codeBesideBox(parent, { functions, inputs }) {
+  const box = el('details', { class: 'lab-box', dataset: { panel: 'code-beside' } }, el('summary', {}, 'The code beside the math, in your library'));
+  const status = el('p', { class: 'lab-load-status', role: 'status' });
+  parent.append(box, status);
+  let code = null;
+  let last = null;
+  let loading = null;
+  const open = () =>
+    (loading ??= loadSceneCore('conventions-lab').then(
+      () => {
+        code = codePanel({ functions, inputs });
+        box.append(code.element);
+        if (last) code.show(last);
+        setText(status, '');
+      },
+      (e) => {
+        loading = null;
+        setText(status, `The code view could not load: ${e.message}`);
+      },
+    ));
+  box.addEventListener('toggle', () => box.open && open());
+  return {
+    show(values) {
+      last = values;
+      code?.show(values);
+    },
     open,
   };
 }

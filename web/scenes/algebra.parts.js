@@ -7,6 +7,7 @@ import { el, errorText, setText, isFocused } from '../lib/dom.js';
 import { numberField, button } from '../lib/fields.js';
 import { renderFormula } from '../lib/formula.js';
 import { realMinus } from '../lib/format.js';
+import { codeBesideBox } from '../lib/conventions-lab.js';
 
 const NAMES = ['w', 'x', 'y', 'z'];
 const SLIDER = { min: -3, max: 3, step: 0.1 };
@@ -95,6 +96,8 @@ export function panels(kit) {
   const realRule = "In the lecture's order (w, x, y, z): s = (s, 0, 0, 0) and u = (0, x, y, z); here s is the real part of p, u and u′ are the vector parts of p and q.";
   const realPanel = el('section', { class: 'alg-panel alg-wide', 'aria-label': 'Real numbers and vectors as quaternions' }, el('h3', {}, 'Real numbers and vectors as quaternions'), el('p', { class: 'alg-rule' }, realRule), realFormula);
   kit.ui.stage.append(el('div', { class: 'alg-panels' }, comparePanel, basisPanel, inversePanel, realPanel));
+  // The Hamilton product pq as a library writes it, with this scene's p and q.
+  const code = codeBesideBox(kit.ui.stage, { functions: ['hamilton-product'], inputs: (fn, r) => ({ p: Array.from(r.p), q: Array.from(r.q) }) });
 
   function guarded(fn) {
     try {
@@ -139,6 +142,7 @@ export function panels(kit) {
 
   return {
     show(state, r) {
+      code.show(r);
       compare.replaceChildren(
         el('caption', {}, `Components in the order ${f.orderLabel()}; * marks where pq and qp differ`),
         el('thead', {}, el('tr', {}, el('th', { scope: 'col' }, ''), f.componentNames().map((n) => el('th', { scope: 'col' }, n)))),

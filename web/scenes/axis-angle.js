@@ -8,6 +8,7 @@ import { defineScene, param, control, ORBIT_PER_PIXEL } from '../lib/scene-kit.j
 import { errorText, isFocused } from '../lib/dom.js';
 import { slider } from '../lib/fields.js';
 import { AXIS_ANGLE_ENTRIES, ROTATION_ENTRIES } from './axis-angle.parts.js';
+import { codeBesideBox } from '../lib/conventions-lab.js';
 
 const TAU = 2 * Math.PI;
 /** Any finite value is accepted by the link; the core refuses what it cannot use. */
@@ -103,7 +104,10 @@ function setup(kit) {
     ui.canvas.classList.toggle('aa-on-gizmo', scene.gizmoContains(x, y));
   };
   ui.canvas.addEventListener('pointermove', hover);
+  // RotationAxis(v, θ) and RotationQuaternion(q) with this scene's axis, angle, q and point p.
+  const code = codeBesideBox(ui.stage, { functions: ['rotation-axis', 'rotation-quaternion'], inputs: (fn, r) => ({ axis: Array.from(r.axis), angle: r.angle, p: Array.from(r.q), q: [0, ...r.point] }) });
   return {
+    show: (state, r) => code.show(r),
     destroy() {
       ui.canvas.removeEventListener('pointermove', hover);
       root?.classList.remove('aa-scene');

@@ -1,6 +1,7 @@
 // Interpolation: lerp, nlerp and slerp between two orientations, traced on a sphere, with the
 // angular speed over t (flat only for slerp) and the lecture's two forms of slerp.
 import { defineScene, param, control } from '../lib/scene-kit.js';
+import { codeBesideBox } from '../lib/conventions-lab.js';
 
 const TURN_PER_PIXEL = 0.01;
 const DEG = Math.PI / 180;
@@ -31,7 +32,14 @@ function lerpNormText(r, f) {
 
 const speed = (v, f) => (v === null ? 'undefined (|q| ≈ 0: no direction)' : `${f.angle(v)} per unit t`);
 
+/** Slerp(q0, q1, t) with its dot-product check, as a library writes it, with this scene's q0, q1 and t. */
+function setup({ ui }) {
+  const code = codeBesideBox(ui.stage, { functions: ['slerp'], inputs: (fn, r) => ({ p: Array.from(r.q0), q: Array.from(r.q1), t: r.t }) });
+  return { show: (state, r) => code.show(r) };
+}
+
 export default defineScene({
+  setup,
   id: 'slerp',
   title: 'Interpolation: lerp, nlerp, slerp',
   summary: 'Slerp(p0, p1, t) moves at constant speed; lerp and nlerp do not',
