@@ -235,7 +235,7 @@ impl Answer {
     /// The answer as a student could type it, every digit kept: `"(w, x, y, z)"`, `"(x, y, z)"`,
     /// `"a, b, c; d, e, f; g, h, i"`, `"yes"`.
     pub fn input_text(&self) -> String {
-        let n = |x: &f64| format!("{x:?}");
+        let n = |x: &f64| crate::decimal::debug(*x);
         match self {
             Answer::YesNo(b) => (if *b { "yes" } else { "no" }).into(),
             Answer::Matrix(m) => m

@@ -41,14 +41,14 @@ pub fn number(x: f64) -> (String, String) {
                     (format!("{sign}{top}"), format!("{sign}{top_tex}"))
                 } else {
                     (
-                        format!("{sign}{top}/{d}"),
-                        format!("{sign}\\tfrac{{{top_tex}}}{{{d}}}"),
+                        format!("{sign}{top}/{}", d as i64),
+                        format!("{sign}\\tfrac{{{top_tex}}}{{{}}}", d as i64),
                     )
                 };
             }
         }
     }
-    let t = format!("{x:.4}");
+    let t = crate::decimal::fixed(x, 4);
     (t.clone(), t)
 }
 
