@@ -106,6 +106,12 @@ const CHANGES = {
   algebra: [(p) => typeInto(p, 'p-w', '0'), 'p + q', '(2.0000, 1.0000, 3.0000, 1.0000)'],
   // 90 degrees about (1, 1, 0)/sqrt 2: q = (cos 45°, sin 45°/sqrt 2, sin 45°/sqrt 2, 0) = (0.7071, 0.5, 0.5, 0).
   'axis-angle': [(p) => typeInto(p, 'angle', String(Math.PI / 2)), 'q', '(w, x, y, z) = (0.7071, 0.5000, 0.5000, 0.0000)'],
+  // q = (1/2, 1/2, 1/2, 1/2) by default; w = 0 gives (0, 1, 1, 1)/√3, projected to
+  // (x, y, z)/(1 + w) = (1/√3, 1/√3, 1/√3) = (0.5774, 0.5774, 0.5774).
+  hypersphere: [(p) => typeInto(p, 'q-w', '0'), 's(q)', '(0.5774, 0.5774, 0.5774)'],
+  // "Another one": seed 1 (the default) becomes 2. (The cube shows the answer only once it is
+  // right, so the picture may stay.)
+  exercise: [(p) => p.click('[data-action="another"]'), 'seed', '2', false],
   // Angle 0: q = 1, and R_q v = v = (1, 0, 0).
   conventions: [(p) => typeInto(p, 'angle', '0'), 'v′ = R_q v', '(1.0000, 0.0000, 0.0000)'],
   // The t slider.

@@ -141,13 +141,12 @@ const SCENE_IDS = ['complex', 'algebra', 'axis-angle', 'hypersphere', 'conventio
 // printing. The benchmark's is about 66.2 kB (the batch kernels, the f64 API it checks them
 // against, and the renderer's kept layers and colour cache).
 const OVER_BUDGET = {
-  calculator: 'the calculator module is still over the 64 kB budget (about 68.9 kB gzipped)',
-  // Within it by about 70 bytes (65,465 B gzipped): it carries the whole `api`, which grows with
-  // every method added to the JS API, so it is kept here until it has room to spare.
-  benchmark: 'the benchmark module is at the edge of the 64 kB budget (about 65.5 kB gzipped)',
+  // Its parser, evaluator and working, the trigonometric functions the exercises added, and the
+  // algebra scene's chart it draws.
+  calculator: 'the calculator module is still over the 64 kB budget (about 73.5 kB gzipped)',
   // The exercises (opt-level z): the calculator's reader and working, the eight generators and
-  // their texts, Rust's float formatting and parsing, and the axis-angle cube.
-  exercise: 'the exercise module is over the 64 kB budget (about 126 kB gzipped)',
+  // their texts, Rust's float formatting, and the axis-angle cube.
+  exercise: 'the exercise module is over the 64 kB budget (about 124 kB gzipped)',
 };
 
 describe('a light first module: each scene loads only its own WebAssembly', () => {
