@@ -160,12 +160,16 @@ export default defineScene({
    * tan(θ/4), −q as inversion, m, mᵗ and the product, projected.
    */
   formula: (r, f, s) => [
-    `s(q) = \\frac{(x,\\ y,\\ z)}{1 + w},\\quad q = ${f.tex.labeledQuaternion(r.q, 3)}`,
+    `s(q) = \\frac{(x,\\ y,\\ z)}{1 + w}`,
+    `q = ${f.tex.labeledQuaternion(r.q, 3)}`,
     `s(q) = ${point(r.s, f)}`,
-    `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{a}\\sin\\tfrac{\\theta}{2}\\right):\\ \\mathbf{a} = ${f.tex.vector(r.axis, 3)},\\ \\theta = ${f.tex.angle(r.angle)}`,
+    `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\mathbf{a}\\sin\\tfrac{\\theta}{2}\\right)`,
+    `\\mathbf{a} = ${f.tex.vector(r.axis, 3)},\\ \\theta = ${f.tex.angle(r.angle)}`,
     `|s(q)| = \\tan\\tfrac{\\theta}{4} = ${f.tex.number(r.tanQuarter, 3)}`,
     `s(-q) = -\\frac{s}{|s|^2} = ${point(r.sNeg, f)}`,
-    `m = ${f.tex.labeledQuaternion(r.m, 3)},\\quad m^{${f.tex.number(r.t, 2)}} = ${f.tex.labeledQuaternion(r.mt, 3)}`,
-    `${PRODUCT_TEX[s.mode]} = ${f.tex.labeledQuaternion(r.product, 3)},\\quad s = ${point(r.productS, f)}`,
+    `m = ${f.tex.labeledQuaternion(r.m, 3)}`,
+    `m^{${f.tex.number(r.t, 2)}} = ${f.tex.labeledQuaternion(r.mt, 3)}`,
+    `${PRODUCT_TEX[s.mode]} = ${f.tex.labeledQuaternion(r.product, 3)}`,
+    `s(${PRODUCT_TEX[s.mode]}) = ${point(r.productS, f)}`,
   ],
 });
